@@ -1,0 +1,103 @@
+"""The feet's yaw, planned before the main MPC so that its constraints stay linear."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.errors import SolverFailure
+from cocarry.walking.qp_solver import QPSolver, make_qp_solver
+from cocarry.walking.support_preview import PreviewedLanding
+from cocarry.walking.walking_parameters import WalkingParameters
+
+FloatArray = NDArray[np.float64]
+
+
+class FootstepOrientationQP:
+    """Yaw of the previewed landings (Herdt 2010, Sec. IV: orientations planned first).
+
+    The variables are the yaws of the free landings; each tracks the previewed body yaw at the
+    middle of its support. A support foot does not rotate. The yaw between a landing and the
+    support foot of its swing is bounded, and so is the mean yaw rate of the swing foot from
+    its lift-off to its landing. A frozen landing keeps its yaw; a closing step takes its
+    parent's.
+
+    Args:
+        params: Walking parameters.
+        solver: QP backend; by default the one named in ``params``.
+    """
+
+    def __init__(self, params: WalkingParameters, solver: QPSolver | None = None) -> None:
+        self.params = params
+        self.solver = solver or make_qp_solver(params.qp_solver, params.qp_iteration_limit)
+
+    def solve(
+        self,
+        landings: Sequence[PreviewedLanding],
+        feet_yaw: tuple[float, float],
+        reference_yaws: Sequence[float],
+        frozen_yaw: float | None = None,
+    ) -> FloatArray:
+        """Yaw of each landing in [rad].
+
+        Args:
+            landings: Previewed landings.
+            feet_yaw: (left, right) yaw of the feet in [rad] (lift-off yaw for a foot in the air).
+            reference_yaws: Desired yaw of each landing in [rad].
+            frozen_yaw: Yaw of the first landing if it is frozen.
+
+        Raises:
+            SolverFailure: The QP failed (it cannot be infeasible when the feet are
+                within the bounds).
+        """
+        p = self.params
+        n_land = len(landings)
+        # Each foothold's yaw as (variable index or -1, constant).
+        expr: list[tuple[int, float]] = [(-1, feet_yaw[0]), (-1, feet_yaw[1])]
+        n_var = 0
+        refs: list[float] = []
+        for j, landing in enumerate(landings):
+            if landing.frozen:
+                if frozen_yaw is None:
+                    raise SolverFailure("a frozen landing needs its yaw")
+                expr.append((-1, frozen_yaw))
+            elif landing.closing:
+                expr.append(expr[landing.parent])
+            else:
+                expr.append((n_var, 0.0))
+                refs.append(float(reference_yaws[j]))
+                n_var += 1
+        if n_var == 0:
+            return np.array([c for _, c in expr[2:]], dtype=float)
+        rows: list[FloatArray] = []
+        lower: list[float] = []
+        upper: list[float] = []
+        for j, landing in enumerate(landings):
+            me = expr[2 + j]
+            swing_time = landing.swing_samples * p.sampling_period_s
+            for other, bound in (
+                (expr[landing.parent], p.max_relative_yaw_rad),
+                (expr[landing.liftoff], p.max_foot_yaw_rate_rad_s * swing_time),
+            ):
+                row = np.zeros(n_var)
+                if me[0] >= 0:
+                    row[me[0]] += 1.0
+                if other[0] >= 0:
+                    row[other[0]] -= 1.0
+                if not row.any():
+                    continue
+                const = me[1] - other[1]
+                rows.append(row)
+                lower.append(-bound - const)
+                upper.append(bound - const)
+        H = np.eye(n_var)
+        g = -np.asarray(refs)
+        A = np.array(rows) if rows else np.zeros((0, n_var))
+        result = self.solver.solve(H, g, A, np.array(lower), np.array(upper))
+        if not result.success:
+            raise SolverFailure(f"footstep orientation QP: {result.status}")
+        return np.array([c if v < 0 else float(result.x[v]) for v, c in expr[2:]], dtype=float)[
+            :n_land
+        ]

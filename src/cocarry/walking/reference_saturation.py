@@ -1,0 +1,64 @@
+"""Limits of the reference velocity, logged when a saturation starts and when it stops."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+from cocarry.walking.walking_parameters import WalkingParameters
+
+logger = logging.getLogger("cocarry.walking.reference_saturation")
+
+_AXES = ("vx", "vy", "wz")
+
+
+class ReferenceSaturation:
+    """Clamps (vx, vy, wz) in the robot frame to the walking limits.
+
+    A non-finite component is a fault: the whole reference is replaced by zero (the robot
+    stops) and the fault is logged when it starts and when it clears.
+
+    Args:
+        params: Walking parameters (velocity limits).
+    """
+
+    def __init__(self, params: WalkingParameters) -> None:
+        self.bounds = (
+            (-params.max_backward_velocity_m_s, params.max_forward_velocity_m_s),
+            (-params.max_lateral_velocity_m_s, params.max_lateral_velocity_m_s),
+            (-params.max_angular_velocity_rad_s, params.max_angular_velocity_rad_s),
+        )
+        self.saturated = [False, False, False]
+        self.non_finite = False
+
+    def step(self, reference_local: tuple[float, float, float]) -> tuple[float, float, float]:
+        """The reference within limits (vx [m/s], vy [m/s], wz [rad/s])."""
+        try:
+            values = [float(v) for v in reference_local]
+        except (TypeError, ValueError):
+            values = [math.nan] * 3
+        if len(values) != 3:
+            values = [math.nan] * 3
+        bad = not all(math.isfinite(v) for v in values)
+        if bad != self.non_finite:
+            if bad:
+                logger.error("non-finite reference velocity %r: stopping", reference_local)
+            else:
+                logger.warning("reference velocity finite again")
+            self.non_finite = bad
+        if bad:
+            return (0.0, 0.0, 0.0)
+        out = []
+        for i, (value, (lo, hi)) in enumerate(zip(values, self.bounds, strict=True)):
+            clamped = min(max(value, lo), hi)
+            saturated = clamped != value
+            if saturated != self.saturated[i]:
+                if saturated:
+                    logger.warning(
+                        "reference %s = %.3f saturated to %.3f", _AXES[i], value, clamped
+                    )
+                else:
+                    logger.warning("reference %s back within limits (%.3f)", _AXES[i], value)
+                self.saturated[i] = saturated
+            out.append(clamped)
+        return (out[0], out[1], out[2])

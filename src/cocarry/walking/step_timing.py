@@ -1,0 +1,141 @@
+"""The step timing state machine: which feet support the robot over each MPC sample.
+
+Time advances in MPC samples of T. A state describes the current sample interval. The graph is
+data (:data:`TRANSITIONS`, rows ``(from, event, to)``); the event is ``"walk"`` when a non-zero
+reference is given and ``"stop"`` otherwise:
+
+- standing (double support, indefinitely) -> starting (a short double support that shifts the
+  ZMP onto the first support foot) -> swing (single support) -> transfer (the double support
+  that ends each step) -> swing ...
+- on ``"stop"``, the swing in progress ends freely, then a closing swing puts the last foot
+  beside the other one, and the robot stands.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from enum import StrEnum
+
+from cocarry.walking.support_phase import FootSide, SupportPhase
+from cocarry.walking.walking_parameters import WalkingParameters
+
+
+class TimingPhase(StrEnum):
+    """States of the step timing machine."""
+
+    STANDING = "standing"
+    STARTING = "starting"
+    SWING = "swing"
+    CLOSING_SWING = "closing_swing"
+    TRANSFER = "transfer"
+
+
+#: (from, event, to, immediate). Immediate rows apply to the current sample as soon as the
+#: event is seen; the others apply when the phase has elapsed.
+TRANSITIONS: tuple[tuple[TimingPhase, str, TimingPhase, bool], ...] = (
+    (TimingPhase.STANDING, "walk", TimingPhase.STARTING, True),
+    (TimingPhase.STANDING, "stop", TimingPhase.STANDING, False),
+    (TimingPhase.STARTING, "walk", TimingPhase.SWING, False),
+    (TimingPhase.STARTING, "stop", TimingPhase.STANDING, True),
+    (TimingPhase.SWING, "walk", TimingPhase.TRANSFER, False),
+    (TimingPhase.SWING, "stop", TimingPhase.TRANSFER, False),
+    (TimingPhase.CLOSING_SWING, "walk", TimingPhase.TRANSFER, False),
+    (TimingPhase.CLOSING_SWING, "stop", TimingPhase.STANDING, False),
+    (TimingPhase.TRANSFER, "walk", TimingPhase.SWING, False),
+    (TimingPhase.TRANSFER, "stop", TimingPhase.CLOSING_SWING, False),
+)
+
+_ELAPSED = {(a, e): b for a, e, b, immediate in TRANSITIONS if not immediate}
+_IMMEDIATE = {(a, e): b for a, e, b, immediate in TRANSITIONS if immediate}
+_SWINGS = (TimingPhase.SWING, TimingPhase.CLOSING_SWING)
+
+
+@dataclass(frozen=True)
+class TimingState:
+    """The current sample interval of the step timing.
+
+    Attributes:
+        phase: The state of the machine.
+        samples_left: Sample intervals left in this phase, the current one included.
+        support_side: Support foot in a swing; the newly landed foot in a transfer; the first
+            support foot while starting; unused while standing.
+        step_index: Number of landings since the start.
+    """
+
+    phase: TimingPhase = TimingPhase.STANDING
+    samples_left: int = 1
+    support_side: FootSide = FootSide.RIGHT
+    step_index: int = 0
+
+    @property
+    def is_swing(self) -> bool:
+        """True in single support."""
+        return self.phase in _SWINGS
+
+    @property
+    def support_phase(self) -> SupportPhase:
+        """The support phase of this interval."""
+        if self.is_swing:
+            return SupportPhase(self.support_side.value)
+        return SupportPhase.DOUBLE
+
+
+class StepTiming:
+    """Pure transition functions of the step timing machine.
+
+    Args:
+        params: Walking parameters (durations in multiples of the sampling period).
+    """
+
+    def __init__(self, params: WalkingParameters) -> None:
+        self.params = params
+        self._durations = {
+            TimingPhase.STANDING: 1,
+            TimingPhase.STARTING: params.start_samples,
+            TimingPhase.SWING: params.single_support_samples,
+            TimingPhase.CLOSING_SWING: params.single_support_samples,
+            TimingPhase.TRANSFER: params.double_support_samples,
+        }
+
+    @staticmethod
+    def event(walking_requested: bool) -> str:
+        """The machine's event for a request."""
+        return "walk" if walking_requested else "stop"
+
+    def on_request(
+        self, state: TimingState, walking_requested: bool, first_support: FootSide
+    ) -> TimingState:
+        """Apply the immediate transitions to the current interval.
+
+        Args:
+            state: Current interval.
+            walking_requested: True for a non-zero reference.
+            first_support: Support foot of the first swing if walking starts now.
+        """
+        target = _IMMEDIATE.get((state.phase, self.event(walking_requested)))
+        if target is None:
+            return state
+        side = first_support if target is TimingPhase.STARTING else state.support_side
+        return TimingState(target, self._durations[target], side, state.step_index)
+
+    def following(self, state: TimingState, walking_requested: bool) -> TimingState:
+        """The next interval, the event being the request at the boundary."""
+        if state.samples_left > 1 and state.phase is not TimingPhase.STANDING:
+            return replace(state, samples_left=state.samples_left - 1)
+        target = _ELAPSED.get((state.phase, self.event(walking_requested)))
+        if target is None:
+            # Only an immediate transition leaves this state: see on_request.
+            return replace(state, samples_left=1)
+        side, index = state.support_side, state.step_index
+        if state.is_swing:
+            # Touchdown of the swing foot: it becomes the new support.
+            side, index = side.other, index + 1
+        return TimingState(target, self._durations[target], side, index)
+
+    def preview(self, state: TimingState, walking_requested: bool, count: int) -> list[TimingState]:
+        """``count`` intervals from ``state`` (included), the request held constant."""
+        out = [state]
+        for _ in range(count - 1):
+            state = self.following(state, walking_requested)
+            out.append(state)
+        return out

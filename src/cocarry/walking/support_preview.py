@@ -1,0 +1,247 @@
+"""The support geometry over the MPC horizon: footholds, ZMP polygons and their centres.
+
+Footholds are numbered: 0 the current left foot, 1 the current right foot (for a foot in the
+air: where it lifted off), then ``2 + j`` for the j-th landing previewed in the horizon. A
+foothold's position is ``offset + f[var]``: ``var`` is the index of a footstep decision variable
+of the MPC, or -1 for a known position. A closing step (the last step of a stop, beside the
+other foot) shares its parent's variable with a constant offset, which keeps the QP linear.
+
+The ZMP polygon at the predicted instant ``t_k`` (k = 1..N) is that of the feet in contact both
+in the sample interval before and after ``t_k``. A foot is a rectangle shrunk by the security
+margins. Two feet side by side (standing, starting, the final double support of a stop) give
+the rectangle between them; the short double support of walking happens between two instants,
+the ZMP leaving the old foot at the first and reaching the new one at the second.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.errors import CocarryError
+from cocarry.walking.step_timing import TimingPhase, TimingState
+from cocarry.walking.support_phase import FootSide
+from cocarry.walking.walking_parameters import WalkingParameters
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+_STANCE = (TimingPhase.STANDING, TimingPhase.STARTING)
+
+
+@dataclass(frozen=True)
+class PreviewedLanding:
+    """A touchdown previewed in the horizon.
+
+    Attributes:
+        side: Which foot lands.
+        boundary: The landing happens at ``t0 + boundary * T``.
+        closing: The closing step of a stop (its place is fixed beside its parent).
+        frozen: Its place can no longer change (close to touchdown).
+        parent: Foothold id of the support foot during its swing.
+        liftoff: Foothold id the swing foot lifted off from.
+        swing_samples: Duration of its swing in samples.
+    """
+
+    side: FootSide
+    boundary: int
+    closing: bool
+    frozen: bool
+    parent: int
+    liftoff: int
+    swing_samples: int
+
+
+def previewed_landings(
+    states: Sequence[TimingState], params: WalkingParameters
+) -> list[PreviewedLanding]:
+    """Landings of the previewed intervals ``states`` (interval 0 is the current one)."""
+    foothold = {FootSide.LEFT: 0, FootSide.RIGHT: 1}
+    out: list[PreviewedLanding] = []
+    n_ss = params.single_support_samples
+    for i, state in enumerate(states[:-1]):
+        nxt = states[i + 1]
+        if not state.is_swing or nxt.step_index == state.step_index:
+            continue
+        side = state.support_side.other
+        out.append(
+            PreviewedLanding(
+                side=side,
+                boundary=i + 1,
+                closing=state.phase is TimingPhase.CLOSING_SWING,
+                frozen=i == 0 and state.samples_left <= params.freeze_samples,
+                parent=foothold[state.support_side],
+                liftoff=foothold[side],
+                swing_samples=n_ss,
+            )
+        )
+        foothold[side] = 2 + len(out) - 1
+    return out
+
+
+def _rotation(yaw: float) -> FloatArray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s], [s, c]])
+
+
+@dataclass(frozen=True)
+class SupportPreview:
+    """Everything the MPC needs about contacts over its horizon.
+
+    Attributes:
+        states: Timing intervals 0..N.
+        landings: Previewed landings.
+        foothold_var: (F,) footstep variable of each foothold, -1 if known.
+        foothold_offset: (F, 2) constant part of each foothold position [m].
+        foothold_yaw: (F,) yaw of each foothold [rad].
+        centre_var: (N,) footstep variable of each instant's polygon centre, -1 if known.
+        centre_offset: (N, 2) constant part of each instant's polygon centre [m].
+        polygon_yaw: (N,) yaw of each instant's polygon [rad].
+        half_extent: (N, 2) half length and half width of each polygon, margins taken [m].
+        variable_landings: Landing index of each footstep variable.
+        kinematic_pairs: (landing var, parent foothold id) of each free landing.
+        support_foothold: (N,) the foothold each instant's polygon is attached to.
+    """
+
+    states: tuple[TimingState, ...]
+    landings: tuple[PreviewedLanding, ...]
+    foothold_var: IntArray
+    foothold_offset: FloatArray
+    foothold_yaw: FloatArray
+    centre_var: IntArray
+    centre_offset: FloatArray
+    polygon_yaw: FloatArray
+    half_extent: FloatArray
+    variable_landings: tuple[int, ...]
+    kinematic_pairs: tuple[tuple[int, int], ...]
+    support_foothold: IntArray
+
+    @property
+    def n_footsteps(self) -> int:
+        """Number of footstep decision variables (per axis)."""
+        return len(self.variable_landings)
+
+    @classmethod
+    def build(
+        cls,
+        params: WalkingParameters,
+        states: Sequence[TimingState],
+        landings: Sequence[PreviewedLanding],
+        feet_world: Mapping[FootSide, tuple[float, float, float]],
+        landing_yaws: Sequence[float],
+        frozen_landing_xy: tuple[float, float] | None,
+    ) -> SupportPreview:
+        """Assemble the geometry.
+
+        Args:
+            params: Walking parameters.
+            states: Timing intervals 0..N (N + 1 of them).
+            landings: From :func:`previewed_landings`.
+            feet_world: (x [m], y [m], yaw [rad]) of each foot on the ground (lift-off pose
+                for a foot in the air).
+            landing_yaws: Yaw of each landing [rad], from the orientation QP.
+            frozen_landing_xy: Position of the first landing if it is frozen.
+        """
+        N = len(states) - 1
+        n_fh = 2 + len(landings)
+        yaw = np.empty(n_fh)
+        offset = np.zeros((n_fh, 2))
+        for i, side in enumerate((FootSide.LEFT, FootSide.RIGHT)):
+            x, y, th = feet_world[side]
+            offset[i] = (x, y)
+            yaw[i] = th
+        yaw[2:] = landing_yaws
+        # Which landings own a decision variable: the free ones the polygons refer to.
+        source = list(range(n_fh))  # foothold whose variable a foothold uses
+        for j, landing in enumerate(landings):
+            if landing.closing:
+                source[2 + j] = source[landing.parent]
+
+        contacts: list[tuple[int, ...]] = []
+        foothold = {FootSide.LEFT: 0, FootSide.RIGHT: 1}
+        landing_at = {landing.boundary: j for j, landing in enumerate(landings)}
+        for i, state in enumerate(states):
+            if i in landing_at:
+                j = landing_at[i]
+                foothold[landings[j].side] = 2 + j
+            if state.is_swing:
+                contacts.append((foothold[state.support_side],))
+            elif state.phase is TimingPhase.TRANSFER:
+                # The new support is the most recent foothold.
+                new = foothold[state.support_side]
+                contacts.append((foothold[state.support_side.other], new))
+            else:
+                contacts.append((foothold[FootSide.LEFT], foothold[FootSide.RIGHT]))
+
+        support = np.empty(N, dtype=np.int64)
+        pair_partner = np.full(N, -1, dtype=np.int64)
+        for k in range(1, N + 1):
+            both = [f for f in contacts[k - 1] if f in contacts[k]]
+            if len(both) == 1:
+                support[k - 1] = both[0]
+            elif states[k - 1].phase in _STANCE and states[k].phase in _STANCE:
+                support[k - 1], pair_partner[k - 1] = both[0], both[1]
+            else:
+                support[k - 1] = max(both)
+        used = {source[int(f)] for f in support} | {source[int(f)] for f in pair_partner if f >= 0}
+        for j in reversed(range(len(landings))):
+            # The parent of a referenced landing carries its kinematic constraint.
+            if 2 + j in used or (landings[j].closing and source[2 + j] in used):
+                used.add(source[landings[j].parent])
+        variable_landings: list[int] = []
+        fh_var = np.full(n_fh, -1, dtype=np.int64)
+        for j, landing in enumerate(landings):
+            fh = 2 + j
+            if landing.closing:
+                continue
+            if landing.frozen:
+                if frozen_landing_xy is None:
+                    raise CocarryError("a frozen landing needs its position")
+                offset[fh] = frozen_landing_xy
+            elif fh in used:
+                fh_var[fh] = len(variable_landings)
+                variable_landings.append(j)
+        # Closing steps: parent + R(parent yaw) (0, +-spacing).
+        for j, landing in enumerate(landings):
+            if landing.closing:
+                fh = 2 + j
+                p = landing.parent
+                lateral = landing.side.lateral_sign * params.feet_spacing_m
+                offset[fh] = offset[p] + _rotation(yaw[p]) @ np.array([0.0, lateral])
+                fh_var[fh] = fh_var[p]
+                yaw[fh] = yaw[p]
+
+        hx = params.foot_length_m / 2 - params.zmp_margin_x_m
+        hy = params.foot_width_m / 2 - params.zmp_margin_y_m
+        centre_var = fh_var[support].copy()
+        centre_offset = offset[support].copy()
+        polygon_yaw = yaw[support].copy()
+        half = np.tile([hx, hy], (N, 1))
+        for k in np.flatnonzero(pair_partner >= 0).tolist():
+            a, b = int(support[k]), int(pair_partner[k])
+            mean_yaw = 0.5 * (yaw[a] + yaw[b])
+            delta = _rotation(mean_yaw).T @ (offset[b] - offset[a])
+            centre_offset[k] = 0.5 * (offset[a] + offset[b])
+            polygon_yaw[k] = mean_yaw
+            half[k, 0] = max(hx - abs(delta[0]) / 2, 0.0)
+            half[k, 1] = hy + abs(delta[1]) / 2
+
+        pairs = tuple((int(fh_var[2 + j]), landings[j].parent) for j in variable_landings)
+        return cls(
+            states=tuple(states),
+            landings=tuple(landings),
+            foothold_var=fh_var,
+            foothold_offset=offset,
+            foothold_yaw=yaw,
+            centre_var=centre_var,
+            centre_offset=centre_offset,
+            polygon_yaw=polygon_yaw,
+            half_extent=half,
+            variable_landings=tuple(variable_landings),
+            kinematic_pairs=pairs,
+            support_foothold=support,
+        )

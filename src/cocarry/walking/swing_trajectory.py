@@ -1,0 +1,87 @@
+"""The swing foot between lift-off and touchdown, re-planned when its landing moves."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+def quintic_step(
+    position: FloatArray,
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    target: FloatArray,
+    time_left_s: float,
+    dt: float,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Advance by ``dt`` along the quintic that reaches ``target`` at rest in ``time_left_s``.
+
+    The quintic starts from the current position, velocity and acceleration and ends at the
+    target with zero velocity and acceleration, so re-planning every tick keeps the motion
+    twice differentiable.
+    """
+    if time_left_s <= dt + 1e-12:
+        zero = np.zeros_like(position)
+        return target.copy(), zero, zero.copy()
+    T = time_left_s
+    p0, v0, a0 = position, velocity, acceleration
+    d = target - p0 - v0 * T - a0 * T * T / 2
+    e = -v0 - a0 * T
+    f = -a0
+    # Solve for the cubic, quartic and quintic coefficients from the end conditions.
+    c3 = (10 * d - 4 * e * T + f * T * T / 2) / T**3
+    c4 = (-15 * d + 7 * e * T - f * T * T) / T**4
+    c5 = (6 * d - 3 * e * T + f * T * T / 2) / T**5
+    t = dt
+    pos = p0 + v0 * t + a0 * t * t / 2 + c3 * t**3 + c4 * t**4 + c5 * t**5
+    vel = v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t**3 + 5 * c5 * t**4
+    acc = a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t**3
+    return pos, vel, acc
+
+
+class SwingTrajectory:
+    """Horizontal pose (x, y, yaw) re-planned by quintics; height ``16 h s^2 (1 - s)^2``.
+
+    The height peaks at ``h`` mid-swing and has zero velocity at lift-off and touchdown.
+
+    Args:
+        lift_height_m: Swing height h in [m].
+    """
+
+    def __init__(self, lift_height_m: float) -> None:
+        self.lift_height_m = float(lift_height_m)
+        self.duration_s = 0.0
+        self.elapsed_s = 0.0
+        self._pos = np.zeros(3)
+        self._vel = np.zeros(3)
+        self._acc = np.zeros(3)
+
+    def start(self, pose_xy_yaw: FloatArray, duration_s: float) -> None:
+        """Lift off from ``pose_xy_yaw`` (x [m], y [m], yaw [rad]) for ``duration_s`` [s]."""
+        self._pos = np.array(pose_xy_yaw, dtype=float)
+        self._vel = np.zeros(3)
+        self._acc = np.zeros(3)
+        self.duration_s = float(duration_s)
+        self.elapsed_s = 0.0
+
+    def step(self, target_xy_yaw: FloatArray, dt: float) -> FloatArray:
+        """Advance by ``dt`` [s] towards the landing; returns the pose (x, y, z, yaw)."""
+        time_left = self.duration_s - self.elapsed_s
+        self._pos, self._vel, self._acc = quintic_step(
+            self._pos, self._vel, self._acc, np.asarray(target_xy_yaw, float), time_left, dt
+        )
+        self.elapsed_s = min(self.elapsed_s + dt, self.duration_s)
+        return self.pose()
+
+    def pose(self) -> FloatArray:
+        """Current pose (x, y, z, yaw)."""
+        s = self.elapsed_s / self.duration_s if self.duration_s > 0 else 1.0
+        z = 16.0 * self.lift_height_m * s * s * (1.0 - s) ** 2
+        return np.array([self._pos[0], self._pos[1], z, self._pos[2]])
+
+    @property
+    def velocity(self) -> FloatArray:
+        """Horizontal velocity (x [m/s], y [m/s], yaw [rad/s])."""
+        return self._vel.copy()

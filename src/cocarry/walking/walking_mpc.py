@@ -1,0 +1,275 @@
+"""The linear MPC of Herdt, Perrin and Wieber (IROS 2010): CoM jerks and footsteps in one QP."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.walking.lipm import LinearInvertedPendulum
+from cocarry.walking.qp_solver import QPSolver, make_qp_solver
+from cocarry.walking.support_phase import FootSide
+from cocarry.walking.support_preview import SupportPreview
+from cocarry.walking.walking_parameters import WalkingParameters
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class WalkingQP:
+    """One QP: ``min 1/2 U' H U + g' U`` s.t. ``lower <= A U <= upper``.
+
+    ``U = [jerk_x (N), jerk_y (N), foot_x (m), foot_y (m)]``.
+    """
+
+    H: FloatArray
+    g: FloatArray
+    A: FloatArray
+    lower: FloatArray
+    upper: FloatArray
+    n_footsteps: int
+
+
+@dataclass(frozen=True)
+class MPCSolution:
+    """Result of one MPC sample.
+
+    Attributes:
+        success: True if the QP returned an optimal, finite solution.
+        status: Solver status in words.
+        iterations: Solver iterations.
+        jerk: (N, 2) CoM jerk over the horizon [m/s^3].
+        landing_xy: (L, 2) position of every previewed landing [m], world frame.
+        zmp: (N, 2) predicted ZMP at t_1..t_N [m].
+        com_velocity: (N, 2) predicted CoM velocity [m/s].
+        build_time_s: Time spent building the QP [s].
+        solve_time_s: Time spent in the solver [s].
+    """
+
+    success: bool
+    status: str
+    iterations: int
+    jerk: FloatArray
+    landing_xy: FloatArray
+    zmp: FloatArray
+    com_velocity: FloatArray
+    build_time_s: float
+    solve_time_s: float
+
+
+class WalkingMPC:
+    """Builds and solves the walking QP every sampling period.
+
+    Everything constant (prediction matrices, the jerk block of the Hessian) is computed in the
+    constructor; Hessians are cached by the pattern of support feet over the horizon, which
+    repeats every step.
+
+    Args:
+        params: Walking parameters.
+        solver: QP backend; by default the one named in ``params``.
+    """
+
+    def __init__(self, params: WalkingParameters, solver: QPSolver | None = None) -> None:
+        self.params = params
+        self.solver = solver or make_qp_solver(params.qp_solver, params.qp_iteration_limit)
+        self.lipm = LinearInvertedPendulum(params.com_height_m, params.gravity_m_s2)
+        N = self.N = params.horizon_samples
+        P = self.lipm.prediction_matrices(params.sampling_period_s, N)
+        self.Pvs, self.Pvu = P["velocity"]
+        self.Pzs, self.Pzu = P["zmp"]
+        a, b, c = params.velocity_weight, params.jerk_weight, params.zmp_centring_weight
+        # Herdt 2010, Sec. III (cost): a/2 |V - Vref|^2 + b/2 |jerk|^2 + c/2 |Z - Zcentre|^2,
+        # the same for x and y.
+        self._Qjj = a * self.Pvu.T @ self.Pvu + b * np.eye(N) + c * self.Pzu.T @ self.Pzu
+        self._Gv = a * self.Pvu.T
+        self._Gz = c * self.Pzu.T
+        self._hessians: dict[tuple[int, ...], tuple[FloatArray, FloatArray]] = {}
+        self._previous_jerk: FloatArray | None = None
+        self._previous_steps: dict[int, tuple[float, float]] = {}
+
+    def reset_warm_start(self) -> None:
+        """Forget the previous solution."""
+        self._previous_jerk = None
+        self._previous_steps = {}
+
+    def _hessian(self, preview: SupportPreview) -> tuple[FloatArray, FloatArray]:
+        key = (preview.n_footsteps, *preview.centre_var.tolist())
+        cached = self._hessians.get(key)
+        if cached is not None:
+            return cached
+        N, m, c = self.N, preview.n_footsteps, self.params.zmp_centring_weight
+        V = np.zeros((N, m))
+        rows = np.flatnonzero(preview.centre_var >= 0)
+        V[rows, preview.centre_var[rows]] = 1.0
+        n = 2 * N + 2 * m
+        H = np.zeros((n, n))
+        Qjf = -c * self.Pzu.T @ V
+        Qff = c * V.T @ V
+        for axis in range(2):
+            j = slice(axis * N, (axis + 1) * N)
+            f = slice(2 * N + axis * m, 2 * N + (axis + 1) * m)
+            H[j, j] = self._Qjj
+            H[j, f] = Qjf
+            H[f, j] = Qjf.T
+            H[f, f] = Qff
+        H.setflags(write=False)
+        V.setflags(write=False)
+        self._hessians[key] = (H, V)
+        return H, V
+
+    def build(
+        self,
+        com_x: FloatArray,
+        com_y: FloatArray,
+        preview: SupportPreview,
+        reference_velocity_world: FloatArray,
+    ) -> WalkingQP:
+        """The QP of this sample.
+
+        Args:
+            com_x: CoM state along x (position [m], velocity [m/s], acceleration [m/s^2]).
+            com_y: Same along y.
+            preview: Support geometry over the horizon.
+            reference_velocity_world: (N, 2) reference CoM velocity at t_1..t_N [m/s], already
+                rotated with the previewed yaw.
+        """
+        p = self.params
+        N = self.N
+        H, V = self._hessian(preview)
+        m = preview.n_footsteps
+        n = 2 * N + 2 * m
+        Pzu = self.Pzu
+        ex = self.Pzs @ com_x - preview.centre_offset[:, 0]
+        ey = self.Pzs @ com_y - preview.centre_offset[:, 1]
+        g = np.empty(n)
+        g[:N] = self._Gv @ (self.Pvs @ com_x - reference_velocity_world[:, 0]) + self._Gz @ ex
+        g[N : 2 * N] = (
+            self._Gv @ (self.Pvs @ com_y - reference_velocity_world[:, 1]) + self._Gz @ ey
+        )
+        cV = -p.zmp_centring_weight * V.T
+        g[2 * N : 2 * N + m] = cV @ ex
+        g[2 * N + m :] = cV @ ey
+
+        n_kin = len(preview.kinematic_pairs)
+        A = np.zeros((2 * N + 2 * n_kin, n))
+        lower = np.empty(2 * N + 2 * n_kin)
+        upper = np.empty(2 * N + 2 * n_kin)
+        C = np.cos(preview.polygon_yaw)[:, None]
+        S = np.sin(preview.polygon_yaw)[:, None]
+        # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
+        # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk.
+        CP, SP, CV, SV = C * Pzu, S * Pzu, C * V, S * V
+        fx, fy = slice(2 * N, 2 * N + m), slice(2 * N + m, n)
+        A[:N, :N] = CP
+        A[:N, N : 2 * N] = SP
+        A[:N, fx] = -CV
+        A[:N, fy] = -SV
+        A[N : 2 * N, :N] = -SP
+        A[N : 2 * N, N : 2 * N] = CP
+        A[N : 2 * N, fx] = SV
+        A[N : 2 * N, fy] = -CV
+        c, s = C[:, 0], S[:, 0]
+        const_u = c * ex + s * ey
+        const_v = c * ey - s * ex
+        hx, hy = preview.half_extent[:, 0], preview.half_extent[:, 1]
+        lower[:N] = -hx - const_u
+        upper[:N] = hx - const_u
+        lower[N : 2 * N] = -hy - const_v
+        upper[N : 2 * N] = hy - const_v
+
+        # Herdt 2010, Sec. III (footstep constraints): each landing inside the kinematic
+        # polygon of the previous foot, in that foot's frame.
+        row = 2 * N
+        for var, parent in preview.kinematic_pairs:
+            landing = preview.landings[preview.variable_landings[var]]
+            yaw = preview.foothold_yaw[parent]
+            cp, sp = np.cos(yaw), np.sin(yaw)
+            pvar = int(preview.foothold_var[parent])
+            ox, oy = preview.foothold_offset[parent]
+            A[row, 2 * N + var] = cp
+            A[row, 2 * N + m + var] = sp
+            A[row + 1, 2 * N + var] = -sp
+            A[row + 1, 2 * N + m + var] = cp
+            if pvar >= 0:
+                A[row, 2 * N + pvar] -= cp
+                A[row, 2 * N + m + pvar] -= sp
+                A[row + 1, 2 * N + pvar] += sp
+                A[row + 1, 2 * N + m + pvar] -= cp
+            shift_x = cp * ox + sp * oy
+            shift_y = -sp * ox + cp * oy
+            if landing.side is FootSide.LEFT:
+                y_lo, y_hi = p.step_lateral_min_m, p.step_lateral_max_m
+            else:
+                y_lo, y_hi = -p.step_lateral_max_m, -p.step_lateral_min_m
+            lower[row] = -p.step_backward_max_m + shift_x
+            upper[row] = p.step_forward_max_m + shift_x
+            lower[row + 1] = y_lo + shift_y
+            upper[row + 1] = y_hi + shift_y
+            row += 2
+        return WalkingQP(H, g, A, lower, upper, m)
+
+    def _warm_start(self, preview: SupportPreview) -> FloatArray | None:
+        if self._previous_jerk is None:
+            return None
+        N, m = self.N, preview.n_footsteps
+        x0 = np.empty(2 * N + 2 * m)
+        prev = self._previous_jerk
+        for axis in range(2):
+            x0[axis * N : (axis + 1) * N - 1] = prev[1:, axis]
+            x0[(axis + 1) * N - 1] = prev[-1, axis]
+        first = preview.states[0].step_index + 1
+        for var, j in enumerate(preview.variable_landings):
+            guess = self._previous_steps.get(first + j)
+            if guess is None:
+                return None
+            x0[2 * N + var], x0[2 * N + m + var] = guess
+        return x0
+
+    def solve(
+        self,
+        com_x: FloatArray,
+        com_y: FloatArray,
+        preview: SupportPreview,
+        reference_velocity_world: FloatArray,
+    ) -> MPCSolution:
+        """Build and solve this sample's QP, warm-started from the previous solution.
+
+        Never raises on a numerical failure: ``success`` is False and the caller keeps its
+        last feasible plan.
+        """
+        t0 = time.perf_counter()
+        qp = self.build(com_x, com_y, preview, reference_velocity_world)
+        warm = self._warm_start(preview)
+        t1 = time.perf_counter()
+        result = self.solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, warm)
+        t2 = time.perf_counter()
+        N, m = self.N, qp.n_footsteps
+        U = result.x
+        jerk = np.stack([U[:N], U[N : 2 * N]], axis=1)
+        f = np.stack([U[2 * N : 2 * N + m], U[2 * N + m :]], axis=1)
+        fh_var = preview.foothold_var[2:]
+        landing_xy = preview.foothold_offset[2:].copy()
+        has_var = fh_var >= 0
+        landing_xy[has_var] += f[fh_var[has_var]]
+        zmp = np.stack([self.Pzs @ com_x, self.Pzs @ com_y], axis=1) + self.Pzu @ jerk
+        com_velocity = np.stack([self.Pvs @ com_x, self.Pvs @ com_y], axis=1) + self.Pvu @ jerk
+        if result.success:
+            self._previous_jerk = jerk
+            first = preview.states[0].step_index + 1
+            self._previous_steps = {
+                first + j: (float(landing_xy[j, 0]), float(landing_xy[j, 1]))
+                for j in range(len(preview.landings))
+            }
+        return MPCSolution(
+            success=result.success,
+            status=result.status,
+            iterations=result.iterations,
+            jerk=jerk,
+            landing_xy=landing_xy,
+            zmp=zmp,
+            com_velocity=com_velocity,
+            build_time_s=t1 - t0,
+            solve_time_s=t2 - t1,
+        )

@@ -1,0 +1,317 @@
+"""The online walking pattern generator at control rate: timing, orientations, MPC, swing."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.errors import CocarryError, InvalidParameter
+from cocarry.walking.footstep import Footstep
+from cocarry.walking.footstep_orientation_qp import FootstepOrientationQP
+from cocarry.walking.lipm import LinearInvertedPendulum
+from cocarry.walking.qp_solver import QPSolver
+from cocarry.walking.reference_saturation import ReferenceSaturation
+from cocarry.walking.step_timing import StepTiming, TimingPhase, TimingState
+from cocarry.walking.support_phase import FootSide
+from cocarry.walking.support_preview import SupportPreview, previewed_landings
+from cocarry.walking.swing_trajectory import SwingTrajectory
+from cocarry.walking.walking_mpc import MPCSolution, WalkingMPC
+from cocarry.walking.walking_parameters import WalkingParameters
+from cocarry.walking.walking_state import WalkingState
+
+logger = logging.getLogger("cocarry.walking.walking_pattern_generator")
+
+FloatArray = NDArray[np.float64]
+
+#: Triple pole [1/s] of the emergency CoM regulator used once a stored plan is exhausted.
+_EMERGENCY_POLE = 3.0
+
+
+def _rotate(yaw: float, x: float, y: float) -> tuple[float, float]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return c * x - s * y, s * x + c * y
+
+
+class WalkingPatternGenerator:
+    """Online walking pattern generator (Herdt, Perrin, Wieber, IROS 2010).
+
+    Call :meth:`step` every control tick with the reference velocity in the robot frame. The
+    MPC is re-solved every sampling period T; in between the CoM is integrated exactly under
+    the constant planned jerk and the swing foot follows its re-planned trajectory.
+
+    Fault behaviour: a reference beyond the limits is saturated; a non-finite one is replaced
+    by zero. A failed solve (solver status not optimal, iteration limit, NaN) keeps the last
+    feasible plan, latches a safe stop (zero reference until the robot stands again) and is
+    logged. None of these raises.
+
+    Args:
+        params: Walking parameters.
+        control_period_s: Control tick [s]; T must be a multiple of it.
+        initial_pose: (x [m], y [m], yaw [rad]) of the robot, standing, feet side by side.
+        solver: Optional QP backend shared by the two QPs (default from ``params``).
+    """
+
+    def __init__(
+        self,
+        params: WalkingParameters | None = None,
+        control_period_s: float = 0.005,
+        initial_pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
+        solver: QPSolver | None = None,
+    ) -> None:
+        self.params = p = params or WalkingParameters()
+        if not control_period_s > 0:
+            raise InvalidParameter("control_period_s", control_period_s, "> 0")
+        ratio = p.sampling_period_s / control_period_s
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise InvalidParameter(
+                "control_period_s",
+                control_period_s,
+                f"a divisor of sampling_period_s = {p.sampling_period_s}",
+            )
+        if len(initial_pose) != 3 or not all(math.isfinite(v) for v in initial_pose):
+            raise InvalidParameter("initial_pose", initial_pose, "three finite numbers")
+        self.control_period_s = float(control_period_s)
+        self.ticks_per_sample = round(ratio)
+        self.lipm = LinearInvertedPendulum(p.com_height_m, p.gravity_m_s2)
+        self._A_tick, self._B_tick = self.lipm.transition(control_period_s)
+        self.timing = StepTiming(p)
+        self.mpc = WalkingMPC(p, solver)
+        self.orientation_qp = FootstepOrientationQP(p, self.mpc.solver)
+        self.saturation = ReferenceSaturation(p)
+        self.swing = SwingTrajectory(p.swing_height_m)
+
+        x, y, yaw = (float(v) for v in initial_pose)
+        self.time_s = 0.0
+        self.body_yaw = yaw
+        self.com = np.array([[x, 0.0, 0.0], [y, 0.0, 0.0]])  # rows: x, y axes
+        half = p.feet_spacing_m / 2
+        lx, ly = _rotate(yaw, 0.0, half)
+        self.feet: dict[FootSide, FloatArray] = {
+            FootSide.LEFT: np.array([x + lx, y + ly, 0.0, yaw]),
+            FootSide.RIGHT: np.array([x - lx, y - ly, 0.0, yaw]),
+        }
+        self.liftoff: dict[FootSide, FloatArray] = {s: f.copy() for s, f in self.feet.items()}
+        self.timing_state = TimingState()
+        self.swing_target = np.zeros(3)
+        self.jerk = np.zeros(2)
+        self.safe_stop = False
+        self.reference = (0.0, 0.0, 0.0)
+        self._tick = 0
+        self._started = False
+        self._plan_jerk: FloatArray | None = None
+        self._plan_index = 0
+        self._plan_steps: dict[int, FloatArray] = {}
+        self._footsteps: tuple[Footstep, ...] = ()
+        self._last: MPCSolution | None = None
+        self._last_status = "not solved"
+        self.failures = 0
+
+    # ------------------------------------------------------------------ control tick
+    def step(self, reference_velocity_local: tuple[float, float, float]) -> WalkingState:
+        """Advance one control tick.
+
+        Args:
+            reference_velocity_local: (vx [m/s], vy [m/s], wz [rad/s]) in the robot frame.
+
+        Returns:
+            The walking state at the end of the tick.
+        """
+        reference = self.saturation.step(reference_velocity_local)
+        if self.safe_stop:
+            reference = (0.0, 0.0, 0.0)
+        self.reference = reference
+        if self._tick == 0:
+            self._sample(reference)
+        dt = self.control_period_s
+        self.com = self.com @ self._A_tick.T + np.outer(self.jerk, self._B_tick)
+        self.body_yaw += reference[2] * dt
+        if self.timing_state.is_swing:
+            side = self.timing_state.support_side.other
+            self.feet[side] = self.swing.step(self.swing_target, dt)
+        self._tick = (self._tick + 1) % self.ticks_per_sample
+        self.time_s += dt
+        return self.state()
+
+    def state(self) -> WalkingState:
+        """The current walking state."""
+        h = self.params.com_height_m
+        last = self._last
+        return WalkingState(
+            time_s=self.time_s,
+            com_position=np.array([self.com[0, 0], self.com[1, 0], h]),
+            com_velocity=np.array([self.com[0, 1], self.com[1, 1], 0.0]),
+            com_acceleration=np.array([self.com[0, 2], self.com[1, 2], 0.0]),
+            zmp=self.lipm.zmp(self.com),
+            left_foot_pose=self.feet[FootSide.LEFT].copy(),
+            right_foot_pose=self.feet[FootSide.RIGHT].copy(),
+            support_phase=self.timing_state.support_phase,
+            timing_phase=self.timing_state.phase.value,
+            body_yaw=self.body_yaw,
+            reference_velocity_local=self.reference,
+            footsteps_planned=self._footsteps,
+            safe_stop=self.safe_stop,
+            mpc_status=self._last_status,
+            mpc_build_time_s=last.build_time_s if last else 0.0,
+            mpc_solve_time_s=last.solve_time_s if last else 0.0,
+            mpc_iterations=last.iterations if last else 0,
+        )
+
+    # ------------------------------------------------------------------ MPC sample
+    def _walking_requested(self, reference: tuple[float, float, float]) -> bool:
+        return max(abs(v) for v in reference) > self.params.standing_threshold
+
+    def _first_support(self, reference: tuple[float, float, float]) -> FootSide:
+        # The foot on the side of the motion (or of the turn) swings first.
+        thr = self.params.standing_threshold
+        lateral = reference[1] if abs(reference[1]) > thr else reference[2]
+        return FootSide.LEFT if lateral < -thr else FootSide.RIGHT
+
+    def _advance_timing(self, walking: bool, reference: tuple[float, float, float]) -> None:
+        old = self.timing_state
+        new = self.timing.following(old, walking) if self._started else old
+        self._started = True
+        if new.step_index != old.step_index:
+            # Touchdown: the swing foot lands exactly on its target.
+            side = old.support_side.other
+            tx, ty, tyaw = self.swing_target
+            self.feet[side] = np.array([tx, ty, 0.0, tyaw])
+        new = self.timing.on_request(new, walking, self._first_support(reference))
+        if new.is_swing and (not old.is_swing or new.step_index != old.step_index):
+            side = new.support_side.other
+            self.liftoff[side] = self.feet[side].copy()
+            self.swing.start(
+                self.feet[side][[0, 1, 3]],
+                self.timing.params.single_support_samples * self.params.sampling_period_s,
+            )
+            self.swing_target = self._stored_target(new.step_index + 1, new)
+        self.timing_state = new
+
+    def _stored_target(self, step_number: int, state: TimingState) -> FloatArray:
+        stored = self._plan_steps.get(step_number)
+        if stored is not None:
+            return stored.copy()
+        # Nominal: beside the support foot.
+        support = self.feet[state.support_side]
+        side = state.support_side.other
+        dx, dy = _rotate(float(support[3]), 0.0, side.lateral_sign * self.params.feet_spacing_m)
+        return np.array([support[0] + dx, support[1] + dy, support[3]])
+
+    def _sample(self, reference: tuple[float, float, float]) -> None:
+        walking = self._walking_requested(reference)
+        self._advance_timing(walking, reference)
+        try:
+            solution, preview = self._solve(walking, reference)
+        except CocarryError as exc:
+            status = str(exc)
+        else:
+            status = solution.status
+            if solution.success:
+                self._accept(solution, preview)
+                if self.safe_stop and self.timing_state.phase is TimingPhase.STANDING:
+                    self.safe_stop = False
+                    logger.warning("walking MPC recovered: standing, references accepted again")
+                return
+        self.failures += 1
+        self._last_status = f"failed: {status}"
+        if not self.safe_stop:
+            logger.error("walking MPC failed (%s): keeping the last plan, stopping", status)
+        self.safe_stop = True
+        self._plan_index += 1
+        if self._plan_jerk is not None and self._plan_index < len(self._plan_jerk):
+            self.jerk = self._plan_jerk[self._plan_index].copy()
+        else:
+            self.jerk = self._emergency_jerk()
+
+    def _solve(
+        self, walking: bool, reference: tuple[float, float, float]
+    ) -> tuple[MPCSolution, SupportPreview]:
+        p = self.params
+        N, T = p.horizon_samples, p.sampling_period_s
+        states = self.timing.preview(self.timing_state, walking, N + 1)
+        landings = previewed_landings(states, p)
+        wz = reference[2]
+        ref_yaws = [
+            self.body_yaw + wz * (landing.boundary * T + p.step_duration_s / 2)
+            for landing in landings
+        ]
+        feet_world = {
+            side: (
+                float(self._ground_pose(side)[0]),
+                float(self._ground_pose(side)[1]),
+                float(self._ground_pose(side)[3]),
+            )
+            for side in (FootSide.LEFT, FootSide.RIGHT)
+        }
+        frozen = bool(landings) and landings[0].frozen
+        yaws = self.orientation_qp.solve(
+            landings,
+            (feet_world[FootSide.LEFT][2], feet_world[FootSide.RIGHT][2]),
+            ref_yaws,
+            float(self.swing_target[2]) if frozen else None,
+        )
+        preview = SupportPreview.build(
+            p,
+            states,
+            landings,
+            feet_world,
+            yaws.tolist(),
+            (float(self.swing_target[0]), float(self.swing_target[1])) if frozen else None,
+        )
+        # Reference rotated into the world frame with the previewed yaw.
+        yaw_k = self.body_yaw + wz * T * np.arange(1, N + 1)
+        c, s = np.cos(yaw_k), np.sin(yaw_k)
+        vref = np.stack(
+            [c * reference[0] - s * reference[1], s * reference[0] + c * reference[1]], 1
+        )
+        solution = self.mpc.solve(self.com[0], self.com[1], preview, vref)
+        self._last = solution
+        return solution, preview
+
+    def _ground_pose(self, side: FootSide) -> FloatArray:
+        """The foot's pose on the ground: its lift-off pose while it swings."""
+        if self.timing_state.is_swing and self.timing_state.support_side is not side:
+            return self.liftoff[side]
+        return self.feet[side]
+
+    def _accept(self, solution: MPCSolution, preview: SupportPreview) -> None:
+        p = self.params
+        self._last_status = solution.status
+        self._plan_jerk = solution.jerk.copy()
+        self._plan_index = 0
+        self.jerk = solution.jerk[0].copy()
+        first = preview.states[0].step_index + 1
+        t0 = self.time_s
+        steps = []
+        plan: dict[int, FloatArray] = {}
+        for j, landing in enumerate(preview.landings):
+            x, y = solution.landing_xy[j]
+            yaw = float(preview.foothold_yaw[2 + j])
+            plan[first + j] = np.array([x, y, yaw])
+            steps.append(
+                Footstep(
+                    side=landing.side,
+                    x=float(x),
+                    y=float(y),
+                    yaw=yaw,
+                    landing_time_s=t0 + landing.boundary * p.sampling_period_s,
+                    frozen=landing.frozen,
+                    closing=landing.closing,
+                )
+            )
+        self._plan_steps = plan
+        self._footsteps = tuple(steps)
+        state = self.timing_state
+        if state.is_swing and first in plan:
+            self.swing_target = plan[first].copy()
+
+    def _emergency_jerk(self) -> FloatArray:
+        # Critically damped CoM regulation to the middle of the feet on the ground.
+        lam = _EMERGENCY_POLE
+        centre = 0.5 * (self.feet[FootSide.LEFT][:2] + self.feet[FootSide.RIGHT][:2])
+        if self.timing_state.is_swing:
+            centre = self.feet[self.timing_state.support_side][:2]
+        x, v, a = self.com[:, 0], self.com[:, 1], self.com[:, 2]
+        return np.asarray(-3 * lam * a - 3 * lam**2 * v - lam**3 * (x - centre), dtype=float)

@@ -60,18 +60,22 @@ def run_async(main: Callable[[], Awaitable[None]]) -> None:
 
 def test_binds_localhost_by_default(session):
     assert WebParameters().host == "127.0.0.1"
-    assert is_loopback("127.0.0.1") and is_loopback("::1") and is_loopback("localhost")
-    assert not is_loopback("0.0.0.0") and not is_loopback("192.168.1.2")
+    assert is_loopback("127.0.0.1")
+    assert is_loopback("::1")
+    assert is_loopback("localhost")
+    assert not is_loopback("0.0.0.0")
+    assert not is_loopback("192.168.1.2")
 
     async def main() -> None:
         async with serving(session) as (server, _):
             assert server.url.startswith("http://127.0.0.1:")
             assert TOKEN in server.control_url
             sockets = server._runner.addresses  # type: ignore[union-attr]
-            assert sockets and all(addr[0] == "127.0.0.1" for addr in sockets)
+            assert sockets
+            assert all(addr[0] == "127.0.0.1" for addr in sockets)
             hostname_ip = socket.gethostbyname(socket.gethostname())
             if not hostname_ip.startswith("127."):
-                with pytest.raises(OSError):
+                with pytest.raises(OSError, match=r"."):
                     socket.create_connection((hostname_ip, server.port), timeout=0.5).close()
 
     run_async(main)
@@ -84,7 +88,8 @@ def test_page_and_assets_are_served_locally(session):
                 html = await response.text()
                 assert response.status == 200
                 assert "default-src 'self'" in response.headers["Content-Security-Policy"]
-            assert "/static/app.js" in html and "http" not in html.replace("http-equiv", "")
+            assert "/static/app.js" in html
+            assert "http" not in html.replace("http-equiv", "")
             for name in ("app.js", "style.css"):
                 async with http.get(f"{server.url}static/{name}") as response:
                     assert response.status == 200
@@ -130,7 +135,8 @@ def test_token_gives_control(session):
             await ws.send_json({"type": "input", "keys": ["ArrowUp"]})
             await wait_for(lambda: session.x > 0.05)
             frame = await receive(ws, "frame")
-            assert frame["running"] and frame["input_connected"]
+            assert frame["running"]
+            assert frame["input_connected"]
             assert frame["pressed"] == ["up"]
 
     run_async(main)
@@ -215,23 +221,24 @@ def test_closing_the_controlling_page_stops_the_robot(session):
             await asyncio.sleep(0.1)
             assert session.x == x
             lost = [e for e in logs[-1].events if e[1] == "input_lost"]
-            assert len(lost) == 1 and lost[0][2] == "page closed"
+            assert len(lost) == 1
+            assert lost[0][2] == "page closed"
 
     run_async(main)
 
 
 def test_silent_controller_times_out(session):
     async def main() -> None:
-        async with serving(session, input_timeout_s=0.2, input_period_s=0.05) as (server, logs):
-            async with aiohttp.ClientSession() as http:
-                ws = await http.ws_connect(f"{server.url}ws")
-                await ws.send_json({"type": "hello", "token": TOKEN})
-                await ws.send_json({"type": "command", "action": "start"})
-                await ws.send_json({"type": "input", "keys": ["ArrowUp"]})
-                await wait_for(lambda: any(e[1] == "input_lost" for e in logs[-1].events))
-                lost = [e for e in logs[-1].events if e[1] == "input_lost"]
-                assert lost[0][2] == "no message within the timeout"
-                assert not session.states[-1].connected
+        fast = {"input_timeout_s": 0.2, "input_period_s": 0.05}
+        async with serving(session, **fast) as (server, logs), aiohttp.ClientSession() as http:
+            ws = await http.ws_connect(f"{server.url}ws")
+            await ws.send_json({"type": "hello", "token": TOKEN})
+            await ws.send_json({"type": "command", "action": "start"})
+            await ws.send_json({"type": "input", "keys": ["ArrowUp"]})
+            await wait_for(lambda: any(e[1] == "input_lost" for e in logs[-1].events))
+            lost = [e for e in logs[-1].events if e[1] == "input_lost"]
+            assert lost[0][2] == "no message within the timeout"
+            assert not session.states[-1].connected
 
     run_async(main)
 

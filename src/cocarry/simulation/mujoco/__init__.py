@@ -1,0 +1,50 @@
+"""TALOS in MuJoCo carrying the table with a simulated partner (issue 4).
+
+Folder map: ``humanoid_model`` loads ``models/`` by name; ``wrist_wrench`` is the sensing of
+the F of the admittance law (3); ``table_grasp`` the firm grasp; ``partner_hands`` the human
+partner's impedance; ``whole_body_ik`` the task-priority IK; ``humanoid_host`` the 1 kHz / 200 Hz
+loop that wires them.
+"""
+
+from cocarry.simulation.mujoco.errors import GraspError, MujocoModelError
+from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, table_editor, transform
+from cocarry.simulation.mujoco.humanoid_model import (
+    MODEL_FILES,
+    HumanoidModel,
+    model_path,
+    models_dir,
+    warning_counts,
+)
+from cocarry.simulation.mujoco.mujoco_parameters import (
+    HumanoidHostParameters,
+    PartnerImpedanceParameters,
+    TableParameters,
+    WholeBodyIkParameters,
+)
+from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.table_grasp import TableGrasp
+from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
+from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
+
+__all__ = [
+    "MODEL_FILES",
+    "GraspError",
+    "HandsWrench",
+    "HumanoidHost",
+    "HumanoidHostParameters",
+    "HumanoidModel",
+    "MujocoModelError",
+    "PartnerHands",
+    "PartnerImpedanceParameters",
+    "TableGrasp",
+    "TableParameters",
+    "WholeBodyIk",
+    "WholeBodyIkParameters",
+    "WholeBodyTargets",
+    "WristWrenchEstimator",
+    "model_path",
+    "models_dir",
+    "table_editor",
+    "transform",
+    "warning_counts",
+]

@@ -1,0 +1,245 @@
+"""The MuJoCo humanoid loop: physics at 1 kHz, sensing and whole-body IK at 200 Hz."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import mujoco
+import numpy as np
+
+from cocarry.errors import SolverFailure
+from cocarry.simulation.mujoco.humanoid_model import HumanoidModel, warning_counts
+from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters, TableParameters
+from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.table_grasp import TableGrasp
+from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
+from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
+
+logger = logging.getLogger(__name__)
+
+TIMED_COMPONENTS = ("sensing", "ik", "partner", "physics")
+WARNING_PERIOD_S = 1.0
+
+
+def table_editor(table: TableParameters):
+    """An ``MjSpec`` edit giving the scene's table the size and mass of ``table``."""
+
+    def edit(spec: mujoco.MjSpec) -> None:
+        top = spec.geom("table_top")
+        top.size = [table.length_m / 2, table.width_m / 2, table.thickness_m / 2]
+        top.mass = table.mass_kg
+        spec.site("table_robot_end").pos = [-table.length_m / 2, 0.0, 0.0]
+        spec.site("table_partner_end").pos = [table.length_m / 2, 0.0, 0.0]
+
+    return edit
+
+
+def transform(position_world: np.ndarray, yaw_rad: float) -> np.ndarray:
+    """4x4 homogeneous transform of a level frame at ``position_world`` turned by ``yaw_rad``."""
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    out = np.eye(4)
+    out[:3, :3] = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    out[:3, 3] = position_world
+    return out
+
+
+class HumanoidHost:
+    """TALOS carrying the table with the partner's hands, in MuJoCo.
+
+    Each :meth:`step` is one control tick: read the wrist sensors (:attr:`last_wrench`, the F
+    of the admittance law), solve the whole-body IK towards the current targets, set the
+    position actuators, then run ``substeps`` physics steps with the partner's impedance
+    applied before each. The targets are X, the hands' middle, as ``(x, y, z, yaw)`` (the
+    admittance controller's output), the CoM and the two soles (the pattern generator's).
+
+    Args:
+        parameters: Rates, table, partner, IK.
+        rng: Source of the sensor noise (only used if ``wrench_noise_std_n > 0``).
+        keyframe: Scene keyframe to start from (``"carry"``: arms forward, table held).
+    """
+
+    def __init__(
+        self,
+        parameters: HumanoidHostParameters | None = None,
+        rng: np.random.Generator | None = None,
+        keyframe: str = "carry",
+    ) -> None:
+        self.parameters = parameters or HumanoidHostParameters()
+        p = self.parameters
+        self._rng = rng if rng is not None else np.random.default_rng(0)
+        self.scene = HumanoidModel.load("scene", edit=table_editor(p.table))
+        self.scene.model.opt.timestep = p.physics_timestep_s
+        self.robot = HumanoidModel.load("talos")
+        self.model = self.scene.model
+        self.data = mujoco.MjData(self.model)
+        self._keyframe = keyframe
+        self._robot_qpos, self._scene_qpos = self.robot.qpos_map_to(self.scene)
+        self.wrench_estimator = WristWrenchEstimator(self.scene)
+        self.grasp = TableGrasp(self.scene)
+        self.partner = PartnerHands(self.scene, p.partner)
+        key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
+        posture = np.zeros(self.robot.model.nq)
+        posture[self._robot_qpos] = key_qpos[self._scene_qpos]
+        self.ik = WholeBodyIk(self.robot, p.ik, posture)
+        self._pelvis = self.scene.body_id("base_link")
+        self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
+        self.ticks = 0
+        self.last_wrench: HandsWrench | None = None
+        self._last_warning_time = -np.inf
+        self._warnings_seen: dict[str, int] = {}
+        self.reset()
+
+    # --- set-up --------------------------------------------------------------------------
+
+    def reset(self) -> None:
+        """Back to the keyframe, the table at the hands and grasped, the partner holding it."""
+        model, data = self.model, self.data
+        mujoco.mj_resetDataKeyframe(model, data, self.scene.keyframe_id(self._keyframe))
+        mujoco.mj_forward(model, data)
+        self.grasp.place_table_at_hands(data)
+        self.grasp.attach(data)
+        self.partner.hold_current(data)
+        self.ik.reset(self.robot_qpos())
+        self.targets = self.ik.current_targets()
+        x_world = self.wrench_estimator.hands_middle_world(data)
+        _, yaw = self.partner.end_pose(data)
+        self.hands_middle_target = np.array([*x_world, yaw])
+        inverse_x = np.linalg.inv(transform(x_world, yaw))
+        self._transform_hand_x = {
+            "left": inverse_x @ self.targets.transform_left_hand_world,
+            "right": inverse_x @ self.targets.transform_right_hand_world,
+        }
+        self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
+        self.ticks = 0
+        self.last_wrench = self.wrench_estimator.estimate(data)
+        self._warnings_seen = {}
+
+    def robot_qpos(self) -> np.ndarray:
+        """The simulated robot's qpos, in the robot model's layout."""
+        out = np.zeros(self.robot.model.nq)
+        out[self._robot_qpos] = self.data.qpos[self._scene_qpos]
+        return out
+
+    # --- targets -------------------------------------------------------------------------
+
+    def set_hands_middle_target(self, pose_x_world: np.ndarray) -> None:
+        """X target ``(x, y, z, yaw)`` [m, m, m, rad]: the admittance controller's output."""
+        pose = np.asarray(pose_x_world, dtype=float)
+        self.hands_middle_target = pose.copy()
+        frame = transform(pose[:3], float(pose[3]))
+        self.targets = WholeBodyTargets(
+            transform_left_hand_world=frame @ self._transform_hand_x["left"],
+            transform_right_hand_world=frame @ self._transform_hand_x["right"],
+            com_world=self.targets.com_world,
+            transform_left_sole_world=self.targets.transform_left_sole_world,
+            transform_right_sole_world=self.targets.transform_right_sole_world,
+        )
+
+    def set_com_target(self, com_world: np.ndarray) -> None:
+        """CoM target [m], world frame (the walking pattern generator's)."""
+        self.targets = WholeBodyTargets(
+            self.targets.transform_left_hand_world,
+            self.targets.transform_right_hand_world,
+            np.asarray(com_world, dtype=float).copy(),
+            self.targets.transform_left_sole_world,
+            self.targets.transform_right_sole_world,
+        )
+
+    def set_sole_targets(
+        self, transform_left_sole_world: np.ndarray, transform_right_sole_world: np.ndarray
+    ) -> None:
+        """4x4 sole poses, world frame (the walking pattern generator's footsteps)."""
+        self.targets = WholeBodyTargets(
+            self.targets.transform_left_hand_world,
+            self.targets.transform_right_hand_world,
+            self.targets.com_world,
+            np.asarray(transform_left_sole_world, dtype=float).copy(),
+            np.asarray(transform_right_sole_world, dtype=float).copy(),
+        )
+
+    # --- loop ----------------------------------------------------------------------------
+
+    @property
+    def time_s(self) -> float:
+        return float(self.data.time)
+
+    def sense(self) -> HandsWrench:
+        """The F of the admittance law: the hands' wrench on the table, at X, world frame."""
+        wrench = self.wrench_estimator.estimate(self.data)
+        std = self.parameters.wrench_noise_std_n
+        if std > 0.0:
+            noisy = wrench.force_world + self._rng.normal(0.0, std, 3)
+            wrench = HandsWrench(noisy, wrench.torque_world, wrench.position_x_world)
+        return wrench
+
+    def step(self) -> dict[str, float]:
+        """One control tick; returns its telemetry under stable names."""
+        p = self.parameters
+        t0 = time.perf_counter()
+        self.last_wrench = self.sense()
+        t1 = time.perf_counter()
+        try:
+            self.data.ctrl[:] = self.ik.solve(self.targets, p.control_period_s)
+        except SolverFailure:
+            # safe behaviour: keep the previous joint targets
+            self._warn("ik", "whole-body IK failed; joint targets held")
+        t2 = time.perf_counter()
+        partner_s = 0.0
+        for _ in range(p.substeps):
+            ta = time.perf_counter()
+            self.partner.apply(self.data)
+            tb = time.perf_counter()
+            mujoco.mj_step(self.model, self.data)
+            partner_s += tb - ta
+        t3 = time.perf_counter()
+        self.timings_s["sensing"] += t1 - t0
+        self.timings_s["ik"] += t2 - t1
+        self.timings_s["partner"] += partner_s
+        self.timings_s["physics"] += t3 - t2 - partner_s
+        self.ticks += 1
+        self._check_warnings()
+        return self.telemetry()
+
+    def run(self, duration_s: float) -> list[dict[str, float]]:
+        """Run control ticks for ``duration_s`` [s]; returns the telemetry of each tick."""
+        ticks = round(duration_s / self.parameters.control_period_s)
+        return [self.step() for _ in range(ticks)]
+
+    def telemetry(self) -> dict[str, float]:
+        """The signals of the last tick, under stable names."""
+        data = self.data
+        wrench = self.last_wrench
+        out = {
+            "time_s": self.time_s,
+            "pelvis_height_m": float(data.xpos[self._pelvis][2]),
+            "table_height_m": float(data.xpos[self.scene.body_id("table")][2]),
+        }
+        x_world = self.wrench_estimator.hands_middle_world(data)
+        for i, axis in enumerate("xyz"):
+            out[f"x_{axis}_m"] = float(x_world[i])
+            out[f"x_target_{axis}_m"] = float(self.hands_middle_target[i])
+        if wrench is not None:
+            fx, fy, fz, tz = wrench.planar()
+            out |= {"f_x_n": fx, "f_y_n": fy, "f_z_n": fz, "tau_z_nm": tz}
+        force = self.partner.last_force_world
+        out |= {f"partner_f_{a}_n": float(force[i]) for i, a in enumerate("xyz")}
+        return out
+
+    def real_time_factor(self) -> float:
+        """Simulated time over the wall time spent in the timed components so far."""
+        spent = sum(self.timings_s.values())
+        return self.ticks * self.parameters.control_period_s / spent if spent > 0 else float("inf")
+
+    def _check_warnings(self) -> None:
+        counts = warning_counts(self.data)
+        new = {k: v for k, v in counts.items() if v > self._warnings_seen.get(k, 0)}
+        if new:
+            self._warnings_seen = counts
+            self._warn("mujoco", f"MuJoCo warnings: {new}")
+
+    def _warn(self, what: str, message: str) -> None:
+        # rate-limited: at most one warning per WARNING_PERIOD_S of simulated time
+        if self.time_s - self._last_warning_time >= WARNING_PERIOD_S:
+            self._last_warning_time = self.time_s
+            logger.warning("t=%.3f s %s: %s", self.time_s, what, message)

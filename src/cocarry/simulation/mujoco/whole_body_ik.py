@@ -1,0 +1,165 @@
+"""Whole-body inverse kinematics with task priorities, on mink: hands, CoM, feet, posture."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import mink
+import numpy as np
+
+from cocarry.errors import SolverFailure
+from cocarry.simulation.mujoco.humanoid_model import ROOT_JOINT, HumanoidModel
+from cocarry.simulation.mujoco.mujoco_parameters import WholeBodyIkParameters
+
+logger = logging.getLogger(__name__)
+
+SIDES = ("left", "right")
+
+
+@dataclass(frozen=True)
+class WholeBodyTargets:
+    """Targets of one IK solve, all in the world frame.
+
+    Attributes:
+        transform_left_hand_world: 4x4 pose of the ``left_hand`` site.
+        transform_right_hand_world: 4x4 pose of the ``right_hand`` site.
+        com_world: Centre of mass position [m] (from the walking pattern generator).
+        transform_left_sole_world: 4x4 pose of the ``left_sole_link`` site.
+        transform_right_sole_world: 4x4 pose of the ``right_sole_link`` site.
+    """
+
+    transform_left_hand_world: np.ndarray
+    transform_right_hand_world: np.ndarray
+    com_world: np.ndarray
+    transform_left_sole_world: np.ndarray
+    transform_right_sole_world: np.ndarray
+
+
+class WholeBodyIk:
+    """Differential IK of TALOS: one QP per control tick, giving joint position targets.
+
+    Priorities: the two feet are hard equality constraints of the QP (they must stay where
+    the pattern generator puts them); the CoM, the hands and the posture are weighted tasks,
+    in decreasing cost order; joint ranges are hard limits. The IK integrates its own
+    reference configuration (floating base included), as the Stack of Tasks does on HRP-2:
+    the position-controlled joints then realise it; :meth:`reset` re-synchronises it.
+
+    Args:
+        robot: The robot alone (``HumanoidModel.load("talos")``): the table's free joint and
+            mass must not enter the IK.
+        parameters: Task costs and solver.
+        posture_qpos: Reference posture (robot qpos) of the posture task.
+    """
+
+    def __init__(
+        self, robot: HumanoidModel, parameters: WholeBodyIkParameters, posture_qpos: np.ndarray
+    ) -> None:
+        self.robot = robot
+        self.parameters = parameters
+        p = parameters
+        model = robot.model
+        self.configuration = mink.Configuration(model, np.array(posture_qpos, dtype=float))
+        self._feet = {
+            s: mink.FrameTask(
+                f"{s}_sole_link",
+                "site",
+                position_cost=p.foot_position_cost,
+                orientation_cost=p.foot_orientation_cost,
+            )
+            for s in SIDES
+        }
+        self._hands = {
+            s: mink.FrameTask(
+                f"{s}_hand",
+                "site",
+                position_cost=p.hand_position_cost,
+                orientation_cost=p.hand_orientation_cost,
+            )
+            for s in SIDES
+        }
+        self._com = mink.ComTask(cost=np.array(p.com_cost))
+        self._posture = mink.PostureTask(model, cost=p.posture_cost)
+        self._posture.set_target(np.array(posture_qpos, dtype=float))
+        self._limits: list[mink.Limit] = [mink.ConfigurationLimit(model)]
+        self._tasks: list[mink.Task] = [self._com, *self._hands.values(), self._posture]
+        self._constraints: list[mink.Task] = list(self._feet.values())
+        self._root = robot.free_joint_qpos(ROOT_JOINT)
+
+    def reset(self, qpos_robot: np.ndarray) -> None:
+        """Set the reference configuration (robot qpos, floating base included)."""
+        self.configuration.update(np.array(qpos_robot, dtype=float))
+
+    def set_posture(self, qpos_robot: np.ndarray) -> None:
+        """Set the posture task's reference (robot qpos)."""
+        self._posture.set_target(np.array(qpos_robot, dtype=float))
+
+    def current_targets(self) -> WholeBodyTargets:
+        """Targets equal to the current reference configuration (hold still)."""
+        c = self.configuration
+        return WholeBodyTargets(
+            transform_left_hand_world=c.get_transform_frame_to_world(
+                "left_hand", "site"
+            ).as_matrix(),
+            transform_right_hand_world=c.get_transform_frame_to_world(
+                "right_hand", "site"
+            ).as_matrix(),
+            com_world=c.data.subtree_com[1].copy(),
+            transform_left_sole_world=c.get_transform_frame_to_world(
+                "left_sole_link", "site"
+            ).as_matrix(),
+            transform_right_sole_world=c.get_transform_frame_to_world(
+                "right_sole_link", "site"
+            ).as_matrix(),
+        )
+
+    def solve(self, targets: WholeBodyTargets, dt_s: float) -> np.ndarray:
+        """One IK step towards ``targets``; returns the actuated joint targets [rad].
+
+        Args:
+            targets: Task targets, world frame.
+            dt_s: Control period [s]: the reference configuration is integrated over it.
+
+        Returns:
+            Joint position targets in actuator order.
+
+        Raises:
+            SolverFailure: if the QP has no solution (the reference is left unchanged).
+        """
+        self._feet["left"].set_target(mink.SE3.from_matrix(targets.transform_left_sole_world))
+        self._feet["right"].set_target(mink.SE3.from_matrix(targets.transform_right_sole_world))
+        self._hands["left"].set_target(mink.SE3.from_matrix(targets.transform_left_hand_world))
+        self._hands["right"].set_target(mink.SE3.from_matrix(targets.transform_right_hand_world))
+        self._com.set_target(np.asarray(targets.com_world, dtype=float))
+        try:
+            velocity = mink.solve_ik(
+                self.configuration,
+                self._tasks,
+                dt_s,
+                self.parameters.solver,
+                damping=self.parameters.damping,
+                limits=self._limits,
+                constraints=self._constraints,
+            )
+        except mink.NoSolutionFound as exc:
+            raise SolverFailure(f"whole-body IK: {exc}") from exc
+        self.configuration.integrate_inplace(velocity, dt_s)
+        return self.joint_targets()
+
+    def joint_targets(self) -> np.ndarray:
+        """Actuated joint positions [rad] of the reference configuration, in actuator order."""
+        return self.robot.actuated_positions(self.configuration.q)
+
+    def task_errors(self) -> dict[str, float]:
+        """Norm of each task's error at the reference configuration (telemetry)."""
+        c = self.configuration
+        out = {
+            f"ik/{s}_sole_error": float(np.linalg.norm(t.compute_error(c)))
+            for s, t in self._feet.items()
+        }
+        out |= {
+            f"ik/{s}_hand_error": float(np.linalg.norm(t.compute_error(c)))
+            for s, t in self._hands.items()
+        }
+        out["ik/com_error_m"] = float(np.linalg.norm(self._com.compute_error(c)))
+        return out

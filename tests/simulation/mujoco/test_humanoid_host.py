@@ -1,0 +1,97 @@
+"""The 1 kHz / 200 Hz humanoid loop: standing with the table, determinism, parameters."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cocarry.errors import InvalidParameter
+from cocarry.simulation.mujoco import (
+    GraspError,
+    HumanoidHost,
+    HumanoidHostParameters,
+    TableParameters,
+    warning_counts,
+)
+
+
+@pytest.fixture(scope="module")
+def standing_log() -> tuple[HumanoidHost, list[dict[str, float]]]:
+    host = HumanoidHost()
+    return host, host.run(5.0)
+
+
+def test_standing_with_the_table_for_5_s_is_stable(standing_log) -> None:
+    host, log = standing_log
+    assert host.time_s == pytest.approx(5.0, abs=1e-6)
+    pelvis = np.array([row["pelvis_height_m"] for row in log])
+    table = np.array([row["table_height_m"] for row in log])
+    assert np.ptp(pelvis) < 0.03
+    assert np.ptp(table) < 0.05
+    assert host.grasp.is_attached(host.data)
+    assert warning_counts(host.data) == {}
+
+
+def test_standing_hands_track_x_and_share_the_weight(standing_log) -> None:
+    host, log = standing_log
+    last = log[-1]
+    for axis in "xyz":
+        assert abs(last[f"x_{axis}_m"] - last[f"x_target_{axis}_m"]) < 0.02
+    weight = host.parameters.table.mass_kg * 9.81
+    # static: robot's and partner's vertical forces carry the table
+    assert last["f_z_n"] + last["partner_f_z_n"] == pytest.approx(weight, rel=0.02)
+    assert last["f_x_n"] + last["partner_f_x_n"] == pytest.approx(0.0, abs=0.5)
+
+
+def _trajectory(seed: int) -> np.ndarray:
+    params = HumanoidHostParameters(wrench_noise_std_n=1.0)
+    host = HumanoidHost(params, rng=np.random.default_rng(seed))
+    host.set_hands_middle_target(host.hands_middle_target + np.array([0.03, 0.0, 0.0, 0.05]))
+    rows = host.run(0.5)
+    return np.array(
+        [[row[k] for k in sorted(row)] for row in rows] + [list(host.data.qpos)], dtype=object
+    )
+
+
+def test_same_seed_same_trajectory() -> None:
+    a = _trajectory(7)
+    b = _trajectory(7)
+    c = _trajectory(8)
+    assert all(
+        np.array_equal(np.asarray(x, float), np.asarray(y, float))
+        for x, y in zip(a, b, strict=True)
+    )
+    assert not all(
+        np.array_equal(np.asarray(x, float), np.asarray(y, float))
+        for x, y in zip(a, c, strict=True)
+    )
+
+
+def test_table_parameters_reach_the_model() -> None:
+    host = HumanoidHost(HumanoidHostParameters(table=TableParameters(length_m=1.0, mass_kg=6.0)))
+    table = host.scene.body_id("table")
+    assert host.model.body_subtreemass[table] == pytest.approx(6.0)
+    end = host.data.site_xpos[host.scene.site_id("table_partner_end")]
+    x_world = host.wrench_estimator.hands_middle_world(host.data)
+    assert np.linalg.norm(end - x_world) == pytest.approx(1.0, abs=1e-6)
+
+
+def test_release_then_release_again_raises() -> None:
+    host = HumanoidHost()
+    host.grasp.release(host.data)
+    with pytest.raises(GraspError):
+        host.grasp.release(host.data)
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [("physics_timestep_s", 0.0), ("control_period_s", 0.0045), ("wrench_noise_std_n", -1.0)],
+)
+def test_invalid_host_parameter_raises(key: str, value: float) -> None:
+    with pytest.raises(InvalidParameter):
+        HumanoidHostParameters.from_dict({key: value})
+
+
+def test_invalid_table_parameter_names_the_key() -> None:
+    with pytest.raises(InvalidParameter, match=r"table\.mass_kg"):
+        HumanoidHostParameters.from_dict({"table": {"mass_kg": -1.0}}, source="s.toml")

@@ -139,9 +139,7 @@ class Parameters:
         for key, value in data.items():
             dotted = f"{prefix}.{key}" if prefix else key
             if key not in fields:
-                raise InvalidParameter(
-                    dotted, value, "keys: " + ", ".join(sorted(fields)), source
-                )
+                raise InvalidParameter(dotted, value, "keys: " + ", ".join(sorted(fields)), source)
             tp, _ = _resolve_type(hints[key])
             if isinstance(tp, type) and issubclass(tp, Parameters):
                 kwargs[key] = tp.from_dict(value, source=source, prefix=dotted)
@@ -174,7 +172,9 @@ class Parameters:
         rows = []
         for f in dataclasses.fields(cls):  # type: ignore[arg-type]
             default = f.default if f.default is not dataclasses.MISSING else "(table)"
-            rows.append((f.name, repr(default), f.metadata.get("unit", ""), f.metadata.get("doc", "")))
+            rows.append(
+                (f.name, repr(default), f.metadata.get("unit", ""), f.metadata.get("doc", ""))
+            )
         return rows
 
 
@@ -218,7 +218,7 @@ def _validate(
         if length is not None and len(value) != length:
             raise InvalidParameter(key, value, _describe(meta, "an array"), source)
         elem = args[0] if args else float
-        if len(args) == 2 and args[1] is Ellipsis or len(args) == 1:
+        if (len(args) == 2 and args[1] is Ellipsis) or len(args) == 1:
             elem = args[0]
         elif args and all(a is args[0] for a in args):
             elem = args[0]
@@ -234,6 +234,6 @@ def _validate(
                 else:
                     out.append(elem.from_dict(item, source=source, prefix=f"{key}[{i}]"))
             else:
-                out.append(_validate(f"{key}[{i}]", item, elem, meta | {"length": None}, source))
+                out.append(_validate(f"{key}[{i}]", item, elem, {**meta, "length": None}, source))
         return tuple(out)
     return value

@@ -11,10 +11,13 @@ from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import DISCONNECTED, RELEASED, Button, JoystickState
 from cocarry.devices.keyboard_device import KeyboardDevice, KeyboardParameters
 from cocarry.devices.keyboard_mapping import KeyboardMapping
+from cocarry.devices.scripted_operator import OPERATOR_SIGNALS, OperatorStep, ScriptedOperator
+from cocarry.devices.scripted_timeline import ScriptedTimeline, TimelineEvent
 from cocarry.devices.timeout_watchdog import TimeoutWatchdog, TimeoutWatchdogParameters
 
 __all__ = [
     "DISCONNECTED",
+    "OPERATOR_SIGNALS",
     "RELEASED",
     "BciCommand",
     "BciParameters",
@@ -32,6 +35,10 @@ __all__ = [
     "KeyboardDevice",
     "KeyboardMapping",
     "KeyboardParameters",
+    "OperatorStep",
+    "ScriptedOperator",
+    "ScriptedTimeline",
+    "TimelineEvent",
     "TimeoutWatchdog",
     "TimeoutWatchdogParameters",
 ]

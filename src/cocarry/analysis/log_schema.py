@@ -1,0 +1,90 @@
+"""The one log schema of cocarry: every signal at control rate, one row per control tick.
+
+A log is an Apache Parquet file (``log.parquet``) that ``pandas.read_parquet`` reads. Numeric
+columns are float64 in SI units; text columns are pandas categoricals. The file's metadata
+holds ``cocarry_schema`` (this module's SCHEMA_VERSION), ``scenario``, ``seed``, ``follower``
+and ``backend``. docs/log_format.md is generated from this module (``cocarry schema``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+SCHEMA_VERSION = "1"
+
+
+@dataclass(frozen=True)
+class Column:
+    name: str
+    unit: str
+    description: str
+
+
+def _axes(prefix: str, what: str, units: tuple[str, str]) -> list[Column]:
+    lin, ang = units
+    return [
+        Column(f"{prefix}_x", lin, f"{what}, x (world)"),
+        Column(f"{prefix}_y", lin, f"{what}, y (world)"),
+        Column(f"{prefix}_z", lin, f"{what}, z (world)"),
+        Column(f"{prefix}_yaw", ang, f"{what}, yaw (world)"),
+    ]
+
+
+NUMERIC_COLUMNS: tuple[Column, ...] = (
+    Column("t", "s", "time since start-up"),
+    *_axes("X", "admittance output X: the hands' pose command", ("m", "rad")),
+    *_axes("dX", "its velocity", ("m/s", "rad/s")),
+    *_axes("Xd", "desired trajectory Xd from the active planner", ("m", "rad")),
+    *_axes("dXd", "desired velocity", ("m/s", "rad/s")),
+    *_axes("ddXd", "desired acceleration", ("m/s^2", "rad/s^2")),
+    *_axes("X0", "equilibrium trajectory X0 of (4)", ("m", "rad")),
+    *_axes("F", "robot force on the object at X, as measured and used by the law", ("N", "N.m")),
+    *_axes("Ftrue", "robot force on the object at X, true (simulator)", ("N", "N.m")),
+    *_axes("Fh", "partner force on the object at the partner's grasp", ("N", "N.m")),
+    *_axes("hands", "actual hands' pose (after the servo)", ("m", "rad")),
+    Column("human_grasp_x", "m", "partner's grasp point, x"),
+    Column("human_grasp_y", "m", "partner's grasp point, y"),
+    Column("human_grasp_vx", "m/s", "partner's grasp point velocity, x"),
+    Column("human_grasp_vy", "m/s", "partner's grasp point velocity, y"),
+    Column("robot_body_x", "m", "centre of the robot's footprint, x"),
+    Column("robot_body_y", "m", "centre of the robot's footprint, y"),
+    Column("human_body_x", "m", "centre of the partner's footprint, x"),
+    Column("human_body_y", "m", "centre of the partner's footprint, y"),
+    Column("V_frontal", "m/s", "template V, frontal (template planners)"),
+    Column("V_lateral", "m/s", "template V, lateral"),
+    Column("V_angular", "rad/s", "template V, angular"),
+    Column("v_frontal", "m/s", "dX on the robot's frontal axis (heading X_yaw)"),
+    Column("vd_frontal", "m/s", "dXd on the robot's frontal axis"),
+    Column("force_frontal", "N", "F on the robot's frontal axis"),
+    Column("passive_force_frontal", "N", "-B_xy v_frontal: the force of a purely passive robot"),
+    Column("human_force_frontal", "N", "Fh on the robot's frontal axis"),
+    Column("collision_table", "-", "1 while the table overlaps a wall"),
+    Column("collision_robot", "-", "1 while the robot's footprint overlaps a wall"),
+    Column("collision_human", "-", "1 while the partner's footprint overlaps a wall"),
+    Column("in_goal", "-", "1 while the whole table is inside the goal region"),
+    Column("sensor_fault", "-", "1 while the force measurement is not finite (last value held)"),
+    Column("running", "-", "1 once the admittance law is engaged (after start-up)"),
+    Column("mass_estimate", "kg", "M estimated at start-up (NaN before)"),
+)
+
+TEXT_COLUMNS: tuple[Column, ...] = (
+    Column("primitive", "-", "primitive of the active planner ('none' for passive/oracle-free)"),
+    Column(
+        "planner", "-", "active planner: startup, proactive, passive, oracle, joystick, sequence"
+    ),
+    Column("role", "-", "the robot's role: follower, leader, standalone"),
+    Column("intention", "-", "ground-truth primitive of the leader ('none' when unknown)"),
+    Column("human_role", "-", "the partner's role: leader, follower, none"),
+)
+
+ALL_COLUMNS = NUMERIC_COLUMNS + TEXT_COLUMNS
+NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
+TEXT_NAMES = tuple(c.name for c in TEXT_COLUMNS)
+
+
+def schema_markdown(extra: tuple[Column, ...] = ()) -> str:
+    """The schema as a Markdown table, for docs/log_format.md."""
+    lines = ["| column | unit | meaning |", "| --- | --- | --- |"]
+    for col in (*ALL_COLUMNS, *extra):
+        lines.append(f"| `{col.name}` | {col.unit} | {col.description} |")
+    return "\n".join(lines)

@@ -1,0 +1,113 @@
+"""The trajectory-referenced admittance law of Section II, as a pure per-axis rule.
+
+The robot measures F, the force its hands apply on the object, and computes the hands' pose X
+such that (3) holds; X then position-controls the hands. With X0 from (4), the standalone
+closed loop is (5): X converges to Xd.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.admittance_gains import AdmittanceGains
+from cocarry.control.axes import GRAVITY
+from cocarry.errors import InvalidParameter, SensorFault
+
+Vector = NDArray[np.float64]
+
+
+@dataclass
+class AdmittanceState:
+    """Mutable state of the law: the output X and its velocity, per axis (x, y, z, yaw)."""
+
+    position: Vector = field(default_factory=lambda: np.zeros(4))
+    velocity: Vector = field(default_factory=lambda: np.zeros(4))
+
+    def copy(self) -> AdmittanceState:
+        return AdmittanceState(self.position.copy(), self.velocity.copy())
+
+
+class AdmittanceLaw:
+    """Per-axis admittance (3) with the equilibrium trajectory (4).
+
+    The law is discretised exactly for inputs held over a control period: per axis,
+    ``B dX + K X = K X0 - F`` is a first-order system whose zero-order-hold solution is used,
+    so the update is unconditionally stable for any gain and period. Axes with K = 0 are pure
+    dampers (``F = -B dX`` plus the feed-forward).
+
+    Attributes:
+        gains: K and B.
+        period_s: Control period in [s].
+        mass: Predicted inertia M per axis (this partner's share) used in (4), [kg], [kg.m^2].
+    """
+
+    def __init__(self, gains: AdmittanceGains, period_s: float) -> None:
+        if not (period_s > 0.0 and np.isfinite(period_s)):
+            raise InvalidParameter("control.period_s", period_s, "a finite number > 0 in [s]")
+        self.gains = gains
+        self.period_s = period_s
+        self._k = gains.stiffness
+        self._b = gains.damping
+        rate = self._k / self._b
+        # phi = (1 - exp(-a dt)) / a, the ZOH integral of exp(-a t) over one period (dt if a = 0).
+        with np.errstate(divide="ignore", invalid="ignore"):
+            phi = np.where(rate > 0.0, -np.expm1(-rate * period_s) / rate, period_s)
+        self._gain_per_step = phi / self._b
+        self.mass = np.zeros(4)
+        self.state = AdmittanceState()
+
+    def set_mass(self, mass: Vector) -> None:
+        """Set the predicted inertia M per axis used in (4)."""
+        mass = np.asarray(mass, dtype=float)
+        if mass.shape != (4,) or not np.all(np.isfinite(mass)) or np.any(mass < 0.0):
+            raise InvalidParameter("control.mass", mass.tolist(), "4 finite values >= 0")
+        self.mass = mass.copy()
+
+    def reset(self, position: Vector, velocity: Vector | None = None) -> None:
+        """Restart from the hands' pose ``position``, at rest unless ``velocity`` is given."""
+        self.state = AdmittanceState(
+            np.array(position, dtype=float),
+            np.zeros(4) if velocity is None else np.array(velocity, dtype=float),
+        )
+
+    def drive(self, xd: Vector, dxd: Vector, ddxd: Vector) -> Vector:
+        """K X0 of (4), defined on every axis (also where K = 0)."""
+        # (4) K X0 = M (ddXd - G) + B dXd + K Xd
+        return self.mass * (ddxd - GRAVITY) + self._b * dxd + self._k * xd
+
+    def equilibrium(self, drive: Vector, xd: Vector) -> Vector:
+        """X0 of (4) from the drive; equal to Xd on axes where K = 0."""
+        safe_k = np.where(self._k > 0.0, self._k, 1.0)
+        return np.where(self._k > 0.0, drive / safe_k, xd)
+
+    def force(self, drive: Vector) -> Vector:
+        """The force (3) the law prescribes at the current state: F = -B dX + K (X0 - X)."""
+        # (3) F = -B dX + K (X0 - X), with K X0 = drive
+        return drive - self._b * self.state.velocity - self._k * self.state.position
+
+    def step(self, force_measured: Vector, xd: Vector, dxd: Vector, ddxd: Vector) -> Vector:
+        """Advance one control period and return the new X (a view of the state).
+
+        Args:
+            force_measured: F measured at X, world frame (fx, fy, fz, tau_z) in [N], [N.m]:
+                the force the robot's hands apply on the object.
+            xd: Desired trajectory Xd.
+            dxd: Its velocity.
+            ddxd: Its acceleration.
+
+        Raises:
+            SensorFault: ``force_measured`` is not finite; the caller decides the fallback.
+        """
+        if not np.all(np.isfinite(force_measured)):
+            raise SensorFault(f"non-finite force measurement {force_measured!r}")
+        drive = self.drive(xd, dxd, ddxd)
+        s = self.state
+        # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
+        s.position = (
+            s.position + (drive - force_measured - self._k * s.position) * self._gain_per_step
+        )
+        s.velocity = (drive - force_measured - self._k * s.position) / self._b
+        return s.position

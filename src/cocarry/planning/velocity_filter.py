@@ -1,0 +1,82 @@
+"""The critically damped second-order smoothing filter (11), discretised exactly."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.errors import InvalidParameter
+
+Vector = NDArray[np.float64]
+
+
+def _step_response(omega_t: float) -> float:
+    return 1.0 - (1.0 + omega_t) * math.exp(-omega_t)
+
+
+def _solve_step_response(level: float) -> float:
+    """omega * t at which the unit step response reaches ``level`` (bisection)."""
+    lo, hi = 0.0, 50.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if _step_response(mid) < level:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+# 10 %-90 % rise time of w0^2/(s + w0)^2 is this constant over w0 (about 3.358).
+RISE_TIME_TIMES_OMEGA = _solve_step_response(0.9) - _solve_step_response(0.1)
+
+
+def omega_from_rise_time(rise_time_s: float) -> float:
+    """The w0 of (11) whose 10 %-90 % step rise time is ``rise_time_s`` [s]."""
+    return RISE_TIME_TIMES_OMEGA / rise_time_s
+
+
+class CriticallyDampedFilter:
+    """``y = w0^2 / (s + w0)^2 u`` on a vector of channels, exact for inputs held per period.
+
+    The state (y, dy) is propagated with the closed-form matrix exponential of the repeated
+    pole -w0, so the discrete filter has the continuous step response at the samples.
+
+    Args:
+        omega: w0 in [rad/s].
+        period_s: Sampling period in [s].
+        channels: Number of independent channels filtered in parallel.
+    """
+
+    def __init__(self, omega: float, period_s: float, channels: int = 3) -> None:
+        if not (omega > 0.0 and math.isfinite(omega)):
+            raise InvalidParameter("filter.omega", omega, "a finite number > 0 in [rad/s]")
+        if not (period_s > 0.0 and math.isfinite(period_s)):
+            raise InvalidParameter("filter.period_s", period_s, "a finite number > 0 in [s]")
+        self.omega = omega
+        self.period_s = period_s
+        wt = omega * period_s
+        decay = math.exp(-wt)
+        # (11) in state space, e = y - u, de/dt = dy:  exp(A T) for the double pole -w0.
+        self._phi = decay * np.array([[1.0 + wt, period_s], [-omega * omega * period_s, 1.0 - wt]])
+        self.output = np.zeros(channels)
+        self.rate = np.zeros(channels)
+
+    def reset(self, output: Vector, rate: Vector | None = None) -> None:
+        self.output = np.array(output, dtype=float)
+        self.rate = np.zeros_like(self.output) if rate is None else np.array(rate, dtype=float)
+
+    def acceleration(self, command: Vector) -> Vector:
+        """d^2y/dt^2 at the current state for the held ``command``."""
+        w = self.omega
+        return w * w * (command - self.output) - 2.0 * w * self.rate
+
+    def step(self, command: Vector) -> Vector:
+        """Advance one period with ``command`` held; return the new output y."""
+        (p00, p01), (p10, p11) = self._phi
+        error = self.output - command
+        rate = self.rate
+        self.output = command + p00 * error + p01 * rate
+        self.rate = p10 * error + p11 * rate
+        return self.output

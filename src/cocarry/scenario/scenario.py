@@ -1,0 +1,82 @@
+"""A scenario: everything a run needs, as one validated, frozen parameter tree."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cocarry.devices.scripted_operator import OperatorStep
+from cocarry.devices.scripted_timeline import TimelineEvent
+from cocarry.parameters import Parameters, param
+from cocarry.planning.planner_parameters import (
+    FollowerParameters,
+    LeaderParameters,
+    TemplateParameters,
+)
+from cocarry.planning.sequence_planner import SequenceStep
+from cocarry.scheme.control_parameters import ControlParameters
+from cocarry.simulation.dyad.robot_parameters import RobotParameters
+from cocarry.simulation.dyad.table_body import TableParameters
+from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.simulation.human.intention_segment import IntentionSegment
+from cocarry.simulation.world.door import Door
+from cocarry.simulation.world.goal_region import GoalRegion
+from cocarry.simulation.world.wall import Wall
+
+FOLLOWERS = ("proactive", "passive", "oracle")
+
+
+@dataclass(frozen=True)
+class PlannerSetup(Parameters):
+    """Which follower runs, and the parameters of every template planner."""
+
+    follower: str = param("proactive", "-", "follower planner", choices=FOLLOWERS)
+    template: TemplateParameters = param(TemplateParameters(), "-", "filter (11) and default V")
+    proactive: FollowerParameters = param(FollowerParameters(), "-", "thresholds of III.C")
+    leader: LeaderParameters = param(LeaderParameters(), "-", "joystick leader amplitudes")
+
+
+@dataclass(frozen=True)
+class RoleSetup(Parameters):
+    """The robot's initial role and the leader's input device."""
+
+    initial: str = param(
+        "follower", "-", "the robot's role at start", choices=["follower", "leader", "standalone"]
+    )
+    device: str = param(
+        "none",
+        "-",
+        "leader input: none, a timeline, or a closed-loop operator",
+        choices=["none", "timeline", "operator"],
+    )
+    timeline: tuple[TimelineEvent, ...] = param(
+        (), "-", "button states over time (device = timeline)"
+    )
+    operator: tuple[OperatorStep, ...] = param((), "-", "operator steps (device = operator)")
+    sequence: tuple[SequenceStep, ...] = param((), "-", "primitive sequence (initial = standalone)")
+
+
+@dataclass(frozen=True)
+class Scenario(Parameters):
+    """A complete run description; see docs/scenarios.md for every key."""
+
+    name: str = param("unnamed", "-", "scenario name, used for the output folder")
+    description: str = param("", "-", "what the scenario exercises")
+    duration_s: float = param(30.0, "s", "longest simulated time", gt=0.0, le=3600.0)
+    seed: int = param(0, "-", "default seed of the run", ge=0, le=2**63 - 1)
+    settle_after_goal_s: float = param(
+        2.0, "s", "the run ends this long after the goal", ge=0.0, le=60.0
+    )
+    control: ControlParameters = param(ControlParameters(), "-", "the robot's control scheme")
+    planner: PlannerSetup = param(PlannerSetup(), "-", "planners")
+    roles: RoleSetup = param(RoleSetup(), "-", "roles and leader input")
+    table: TableParameters = param(TableParameters(), "-", "the carried table")
+    robot: RobotParameters = param(RobotParameters(), "-", "the simulated robot")
+    human: HumanParameters = param(HumanParameters(), "-", "the simulated partner")
+    intention: tuple[IntentionSegment, ...] = param((), "-", "the partner's scripted intention")
+    walls: tuple[Wall, ...] = param((), "-", "walls")
+    doors: tuple[Door, ...] = param((), "-", "doors (labels and checks)")
+    goal: GoalRegion | None = param(None, "-", "region the whole table must reach; none: no goal")
+
+    @property
+    def has_partner(self) -> bool:
+        return self.roles.initial != "standalone"

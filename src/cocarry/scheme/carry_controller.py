@@ -1,0 +1,156 @@
+"""The robot's controller: planner -> Xd -> admittance law (3)-(4) -> X, at control rate.
+
+This object is the same in every host (dyad simulator, physics humanoid, live app). A host
+calls :meth:`CarryController.step` with the time, the force measured at X and the leader's
+joystick state, and position-controls the hands to the returned X.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.admittance_law import AdmittanceLaw
+from cocarry.control.mass_estimator import MassEstimator
+from cocarry.devices.joystick_state import RELEASED, JoystickState
+from cocarry.errors import InvalidParameter
+from cocarry.planning.desired_trajectory import DesiredTrajectory
+from cocarry.planning.planner import PlannerObservation
+from cocarry.planning.primitive import Primitive
+from cocarry.scheme.control_parameters import ControlParameters
+from cocarry.scheme.role import Role
+from cocarry.scheme.role_manager import RoleManager
+
+Vector = NDArray[np.float64]
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class ControllerOutput:
+    """One tick: the hands' command X and what produced it."""
+
+    position: Vector  # X, the command for the hands (x, y, z, yaw), world
+    velocity: Vector  # dX
+    desired: DesiredTrajectory  # Xd, dXd, ddXd
+    equilibrium: Vector  # X0 of (4)
+    force_law: Vector  # F of (3) at the new state
+    force_used: Vector  # the measurement fed to the law (after the fault guard)
+    primitive: Primitive | None
+    template: Vector
+    role: Role
+    planner: str
+    running: bool  # False during the start-up hold
+    sensor_fault: bool
+
+
+class CarryController:
+    """Start-up mass estimation, role manager and admittance law, wired once.
+
+    Args:
+        params: Rate, gains, sharing, start-up window.
+        roles: The planners per role and the initial role.
+        initial_pose: X at start-up (x, y, z, yaw), where the hands hold the object.
+    """
+
+    def __init__(self, params: ControlParameters, roles: RoleManager, initial_pose: Vector) -> None:
+        pose = np.asarray(initial_pose, dtype=float)
+        if pose.shape != (4,) or not np.all(np.isfinite(pose)):
+            raise InvalidParameter("initial_pose", list(np.ravel(pose)), "4 finite values")
+        self.params = params
+        self.roles = roles
+        self.law = AdmittanceLaw(params.gains, params.period_s)
+        self.initial_pose = pose
+        self.mass_estimator = MassEstimator()
+        self.mass_estimate_kg = math.nan
+        self.running = False
+        self._last_force = np.zeros(4)
+        self._have_force = False
+        self._fault = False
+        self._desired = DesiredTrajectory.at_rest(pose)
+        self._zero = np.zeros(4)
+        self.law.reset(pose)
+
+    @property
+    def role(self) -> Role:
+        return self.roles.role
+
+    def _guard(self, force: Vector, time_s: float) -> Vector:
+        """Replace a non-finite measurement by the last finite one; log fault start and end."""
+        finite = bool(np.all(np.isfinite(force)))
+        if finite != (not self._fault):
+            self._fault = not finite
+            if self._fault:
+                log.warning(
+                    "t=%.3f s: force sensor fault (%s): holding the last value", time_s, force
+                )
+            else:
+                log.warning("t=%.3f s: force sensor recovered", time_s)
+        if finite:
+            self._last_force = np.array(force, dtype=float)
+            self._have_force = True
+        return self._last_force
+
+    def _start(self, time_s: float) -> None:
+        mass = self.mass_estimator.estimate()
+        self.mass_estimate_kg = mass
+        share = self.params.share * mass
+        # (7) each partner predicts its share of M; II.D: the yaw inertia is not compensated.
+        self.law.set_mass(np.array([share, share, share, 0.0]))
+        self.law.reset(self.initial_pose)
+        self._desired = DesiredTrajectory.at_rest(self.initial_pose)
+        self.roles.start(time_s, self._desired)
+        self.running = True
+        log.info("t=%.3f s: estimated M = %.3f kg; admittance engaged", time_s, mass)
+
+    def step(
+        self, time_s: float, force_measured: Vector, joystick: JoystickState = RELEASED
+    ) -> ControllerOutput:
+        """One control tick.
+
+        Args:
+            time_s: Host time in [s], starting at 0 at start-up.
+            force_measured: F at X (fx, fy, fz, tau_z), world frame, [N] and [N.m]: the force
+                the robot's hands apply on the object. NaN/inf are a logged sensor fault.
+            joystick: The leader's input device state.
+        """
+        force = self._guard(np.asarray(force_measured, dtype=float), time_s)
+        if not self.running:
+            if time_s < self.params.startup_s - 1e-9:
+                estimating = time_s < self.params.mass_estimation_s - 1e-9
+                if estimating and self._have_force and not self._fault:
+                    self.mass_estimator.add(float(force[2]))
+                return self._output(force, None, np.zeros(3), "startup")
+            self._start(time_s)
+        self.roles.on_joystick(joystick, time_s, self._desired)
+        planner = self.roles.planner
+        s = self.law.state
+        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        planned = planner.step(observation)
+        self._desired = planned.trajectory
+        d = planned.trajectory
+        self.law.step(force, d.position, d.velocity, d.acceleration)
+        return self._output(force, planned.primitive, planned.template, planner.name)
+
+    def _output(
+        self, force: Vector, primitive: Primitive | None, template: Vector, planner: str
+    ) -> ControllerOutput:
+        d = self._desired
+        drive = self.law.drive(d.position, d.velocity, d.acceleration)
+        return ControllerOutput(
+            position=self.law.state.position,
+            velocity=self.law.state.velocity,
+            desired=d,
+            equilibrium=self.law.equilibrium(drive, d.position),
+            force_law=self.law.force(drive),
+            force_used=force,
+            primitive=primitive,
+            template=template,
+            role=self.roles.role,
+            planner=planner,
+            running=self.running,
+            sensor_fault=self._fault,
+        )

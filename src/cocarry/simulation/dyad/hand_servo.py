@@ -1,0 +1,36 @@
+"""The hands' position servo: X_hands follows the admittance output X with finite bandwidth."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.planning.velocity_filter import CriticallyDampedFilter
+
+Vector = NDArray[np.float64]
+
+
+class HandServo:
+    """A critically damped second-order position loop per axis (x, y, z, yaw).
+
+    Reuses the exact discretisation of (11): the servo is the same transfer function
+    w^2 / (s + w)^2 from the command X to the hands' pose.
+    """
+
+    def __init__(self, bandwidth: float, period_s: float, initial_pose: Vector) -> None:
+        self._filter = CriticallyDampedFilter(bandwidth, period_s, channels=4)
+        self._filter.reset(np.asarray(initial_pose, dtype=float))
+        self.acceleration = np.zeros(4)
+
+    @property
+    def pose(self) -> Vector:
+        return self._filter.output
+
+    @property
+    def velocity(self) -> Vector:
+        return self._filter.rate
+
+    def step(self, command: Vector) -> Vector:
+        self._filter.step(command)
+        self.acceleration = self._filter.acceleration(command)
+        return self._filter.output

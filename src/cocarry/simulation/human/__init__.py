@@ -1,0 +1,16 @@
+"""Simulated human partners: swappable models behind PartnerModel."""
+
+from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.simulation.human.impedance_human import ImpedanceHuman
+from cocarry.simulation.human.intention_script import IntentionScript
+from cocarry.simulation.human.intention_segment import IntentionSegment
+from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+
+__all__ = [
+    "GraspState",
+    "HumanParameters",
+    "ImpedanceHuman",
+    "IntentionScript",
+    "IntentionSegment",
+    "PartnerModel",
+]

@@ -1,0 +1,160 @@
+"""The simulated human partner: an impedance towards its own intention, delayed and limited."""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.axes import STANDARD_GRAVITY
+from cocarry.planning.intention import IntendedTrajectory
+from cocarry.planning.primitive import Primitive
+from cocarry.scheme.role import Role
+from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+
+Vector = NDArray[np.float64]
+
+
+class ImpedanceHuman(PartnerModel):
+    """A partner that leads along a scripted intention, then follows when the robot leads.
+
+    Leading: the intended pose of X (from the script) is mapped to the partner's grasp point
+    ``table_length`` ahead along the intended heading; the partner pulls towards it through its
+    impedance, feeding forward its share of the table inertia, from a state perceived one
+    reaction delay ago. Following: it anticipates the perceived velocity (extrapolated by
+    ``anticipation_s``) with a compliant impedance. Forces are saturated and noisy.
+
+    Args:
+        params: Gains, delays, limits.
+        intention: Intended trajectory of X while leading.
+        table_length_m: Distance from X to the partner's grasp [m].
+        table_mass_kg: Mass of the table [kg].
+        period_s: Control period [s].
+        rng: Random generator (explicit, for determinism).
+    """
+
+    def __init__(
+        self,
+        params: HumanParameters,
+        intention: IntendedTrajectory,
+        table_length_m: float,
+        table_mass_kg: float,
+        period_s: float,
+        rng: np.random.Generator,
+    ) -> None:
+        self.params = params
+        self.intention = intention
+        self.length = table_length_m
+        self.mass = table_mass_kg
+        self.period_s = period_s
+        self.rng = rng
+        self._delay = max(1, round(params.reaction_delay_s / period_s))
+        self._perceived: deque[tuple[Vector, Vector]] = deque(maxlen=self._delay + 1)
+        self._leading = True
+        self._role_seen = Role.FOLLOWER
+        self._role_changed_at: float | None = None
+        self._follow_target = np.zeros(4)
+        self._height = math.nan
+        self._last_wrench = np.zeros(4)
+        self._desired = np.zeros(4)
+
+    @property
+    def leading(self) -> bool:
+        return self._leading
+
+    def intention_label(self, time_s: float) -> Primitive | None:
+        return self.intention.label(time_s) if self._leading else None
+
+    def _update_role(self, time_s: float, robot_role: Role, grasp: GraspState) -> None:
+        if robot_role != self._role_seen:
+            self._role_seen = robot_role
+            self._role_changed_at = time_s
+        if self._role_changed_at is not None and (
+            time_s - self._role_changed_at >= self.params.role_switch_delay_s
+        ):
+            self._role_changed_at = None
+            lead = self._role_seen != Role.LEADER
+            if lead != self._leading:
+                self._leading = lead
+                self._follow_target = grasp.pose.copy()
+
+    def _intended_grasp(self, time_s: float) -> tuple[Vector, Vector, Vector]:
+        """Intended pose, velocity and acceleration of the partner's grasp point."""
+        d = self.intention.sample(time_s)
+        yaw, w, dw = d.position[3], d.velocity[3], d.acceleration[3]
+        c, s = math.cos(yaw), math.sin(yaw)
+        length = self.length
+        pose = np.array([d.position[0] + length * c, d.position[1] + length * s, 0.0, yaw])
+        vel = np.array([d.velocity[0] - length * w * s, d.velocity[1] + length * w * c, 0.0, w])
+        acc = np.array(
+            [
+                d.acceleration[0] - length * (dw * s + w * w * c),
+                d.acceleration[1] + length * (dw * c - w * w * s),
+                0.0,
+                dw,
+            ]
+        )
+        return pose, vel, acc
+
+    def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
+        p = self.params
+        if math.isnan(self._height):
+            self._height = float(grasp.pose[2])
+        self._perceived.append((grasp.pose.copy(), grasp.velocity.copy()))
+        pose_seen, vel_seen = self._perceived[0]
+        self._update_role(time_s, robot_role, grasp)
+        grip = min(max((time_s - p.grasp_time_s) / p.grasp_ramp_s, 0.0), 1.0)
+        if grip <= 0.0:
+            self._last_wrench = np.zeros(4)
+            return self._last_wrench
+        share = p.load_share * self.mass
+        if self._leading:
+            target, target_vel, target_acc = self._intended_grasp(time_s)
+            k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
+            feedforward = share * target_acc
+        else:
+            # Anticipate: extrapolate the velocity perceived a delay ago by the perceived trend.
+            next_vel = self._perceived[1][1] if len(self._perceived) > 1 else vel_seen
+            trend = (next_vel - vel_seen) / self.period_s
+            target_vel = vel_seen + p.anticipation_s * trend
+            self._follow_target = self._follow_target + target_vel * self.period_s
+            target = self._follow_target
+            k_xy, b_xy = p.follower_stiffness_xy, p.follower_damping_xy
+            k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
+            feedforward = np.zeros(4)
+        self._desired = target
+        fx = (
+            k_xy * (target[0] - pose_seen[0])
+            + b_xy * (target_vel[0] - vel_seen[0])
+            + feedforward[0]
+        )
+        fy = (
+            k_xy * (target[1] - pose_seen[1])
+            + b_xy * (target_vel[1] - vel_seen[1])
+            + feedforward[1]
+        )
+        norm = math.hypot(fx, fy)
+        if norm > p.force_limit_n:
+            fx, fy = fx * p.force_limit_n / norm, fy * p.force_limit_n / norm
+        tau = k_yaw * (target[3] - pose_seen[3]) + b_yaw * (target_vel[3] - vel_seen[3])
+        tau = max(-p.torque_limit_nm, min(p.torque_limit_nm, tau))
+        # The vertical arm is intrinsic (no delay): it carries its share of the weight.
+        fz = (
+            share * STANDARD_GRAVITY
+            + p.stiffness_z * (self._height - grasp.pose[2])
+            - p.damping_z * grasp.velocity[2]
+        )
+        noise = p.force_noise_std_n * self.rng.standard_normal(3)
+        wrench = grip * np.array([fx + noise[0], fy + noise[1], fz + noise[2], tau])
+        self._last_wrench = wrench
+        return wrench
+
+    def telemetry(self) -> dict[str, float | str]:
+        return {
+            "human_leading": float(self._leading),
+            "human_target_x": float(self._desired[0]),
+            "human_target_y": float(self._desired[1]),
+        }

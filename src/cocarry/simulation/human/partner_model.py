@@ -1,0 +1,42 @@
+"""The interface of a partner model: the part a researcher swaps to test the robot."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.planning.primitive import Primitive
+from cocarry.scheme.role import Role
+
+Vector = NDArray[np.float64]
+
+
+@dataclass
+class GraspState:
+    """The partner's grasp point: pose (x, y, z, yaw) and velocity, world frame."""
+
+    pose: Vector
+    velocity: Vector
+
+
+class PartnerModel(ABC):
+    """Produces the wrench the partner applies at its grasp point, every control tick."""
+
+    @abstractmethod
+    def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
+        """Wrench (fx, fy, fz, tau_z) in the world frame at the partner's grasp [N], [N.m]."""
+
+    @abstractmethod
+    def intention_label(self, time_s: float) -> Primitive | None:
+        """Ground-truth primitive while the partner leads, else None."""
+
+    @property
+    @abstractmethod
+    def leading(self) -> bool:
+        """Whether the partner currently leads."""
+
+    def telemetry(self) -> dict[str, float | str]:
+        return {}

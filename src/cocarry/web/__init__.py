@@ -8,6 +8,7 @@ from cocarry.web.client_message import (
     parse_client_message,
 )
 from cocarry.web.invalid_message import InvalidMessage
+from cocarry.web.kinematic_session import KinematicSession
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
 from cocarry.web.loop_statistics import LoopStatistics
@@ -23,6 +24,7 @@ __all__ = [
     "HelloMessage",
     "InputMessage",
     "InvalidMessage",
+    "KinematicSession",
     "LiveRun",
     "LiveSession",
     "LoopStatistics",

@@ -1,0 +1,108 @@
+"""``cocarry serve``: start the live web app, print the control address, run until Ctrl-C."""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import contextlib
+import logging
+import signal
+from collections.abc import Callable
+from pathlib import Path
+
+from cocarry.web.kinematic_session import KinematicSession
+from cocarry.web.live_run import LiveRun
+from cocarry.web.live_session import LiveSession
+from cocarry.web.session_log import NullSessionLog, SessionLog
+from cocarry.web.session_token import SessionToken
+from cocarry.web.web_parameters import WebParameters
+from cocarry.web.web_server import WebServer
+
+logger = logging.getLogger(__name__)
+
+
+def add_serve_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``cocarry serve``."""
+    defaults = WebParameters()
+    parser.add_argument(
+        "--host", default=defaults.host, help="address to bind (default: %(default)s)"
+    )
+    parser.add_argument("--port", type=int, default=defaults.port, help="TCP port, 0: any free one")
+    parser.add_argument(
+        "--frame-rate", type=float, default=defaults.frame_rate_hz, help="frames/s to the pages"
+    )
+    parser.add_argument(
+        "--input-timeout",
+        type=float,
+        default=defaults.input_timeout_s,
+        help="seconds of silence after which the controlling page's input is lost",
+    )
+    parser.add_argument(
+        "--runs", type=Path, default=Path("runs"), help="where live runs are logged"
+    )
+    parser.add_argument("--no-log", action="store_true", help="do not log the live runs")
+    parser.add_argument(
+        "--kinematic",
+        action="store_true",
+        help="a kinematic stand-in instead of the dyad simulation (no forces)",
+    )
+
+
+def serve_command(args: argparse.Namespace) -> int:
+    """Run ``cocarry serve`` with parsed options; returns the exit code."""
+    parameters = WebParameters(
+        host=args.host,
+        port=args.port,
+        frame_rate_hz=args.frame_rate,
+        input_timeout_s=args.input_timeout,
+    )
+    session_factory = _session_factory(kinematic=args.kinematic)
+    log_factory = None if args.no_log else _log_factory(args.runs)
+    asyncio.run(serve(parameters, session_factory, log_factory))
+    return 0
+
+
+async def serve(
+    parameters: WebParameters,
+    session_factory: Callable[[], LiveSession],
+    log_factory: Callable[[str, str], SessionLog] | None,
+    token: SessionToken | None = None,
+    stop: asyncio.Event | None = None,
+) -> None:
+    """Serve until SIGINT/SIGTERM (or ``stop`` is set), then close the logs cleanly."""
+    run = LiveRun(session_factory(), parameters, log_factory)
+    server = WebServer(run, parameters, token)
+    await server.start()
+    print(f"cocarry live: watch at {server.url}", flush=True)
+    print(f"cocarry live: control at {server.control_url}", flush=True)
+    print("(the token is for this session only; spectators need none)", flush=True)
+    stop = stop if stop is not None else asyncio.Event()
+    loop = asyncio.get_running_loop()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        with contextlib.suppress(NotImplementedError, RuntimeError):
+            loop.add_signal_handler(sig, stop.set)
+    try:
+        await stop.wait()
+    finally:
+        await server.stop()
+        logger.info("server stopped; logs closed")
+
+
+def _session_factory(kinematic: bool) -> Callable[[], LiveSession]:
+    if kinematic:
+        return KinematicSession
+    try:
+        from cocarry.web.dyad_session import DyadSession  # the simulator may not be installed
+    except ImportError:
+        logger.warning("dyad simulation unavailable: serving the kinematic stand-in")
+        return KinematicSession
+    return DyadSession
+
+
+def _log_factory(root: Path) -> Callable[[str, str], SessionLog]:
+    try:
+        from cocarry.web.parquet_session_log import ParquetSessionLog
+    except ImportError:
+        logger.warning("run-log writer unavailable: live runs are not logged")
+        return lambda scenario, mode: NullSessionLog()
+    return lambda scenario, mode: ParquetSessionLog.create(root, scenario, mode)

@@ -1,0 +1,139 @@
+"""End to end in headless Chromium (Debian's package, driven by Playwright): lead through a door.
+
+Skipped, with the reason, only when /usr/bin/chromium is absent (CI installs it with
+``apt-get install -y chromium``); ``playwright install`` is never used.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from cocarry.web import (
+    KinematicSession,
+    LiveRun,
+    NullSessionLog,
+    SessionToken,
+    WebParameters,
+    WebServer,
+)
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+pytestmark = pytest.mark.skipif(
+    not CHROMIUM.exists(),
+    reason="needs Debian's chromium at /usr/bin/chromium (apt-get install chromium)",
+)
+
+
+class ServerThread:
+    """The server on its own event loop, so Playwright's sync API can drive the page."""
+
+    def __init__(self, session) -> None:
+        self.logs: list[NullSessionLog] = []
+        parameters = WebParameters(port=0)
+
+        def factory(scenario: str, mode: str) -> NullSessionLog:
+            self.logs.append(NullSessionLog())
+            return self.logs[-1]
+
+        self.server = WebServer(LiveRun(session, parameters, factory), parameters, SessionToken())
+        self.loop = asyncio.new_event_loop()
+        self.ready = threading.Event()
+        self.thread = threading.Thread(target=self._main, daemon=True)
+
+    def _main(self) -> None:
+        asyncio.set_event_loop(self.loop)
+        self.loop.run_until_complete(self.server.start())
+        self.ready.set()
+        self.loop.run_forever()
+        self.loop.run_until_complete(self.server.stop())
+
+    def __enter__(self) -> ServerThread:
+        self.thread.start()
+        assert self.ready.wait(10)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.loop.call_soon_threadsafe(self.loop.stop)
+        self.thread.join(10)
+
+
+@pytest.fixture
+def page() -> Iterator[object]:
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        # the page's CSP forbids eval; Playwright's wait_for_function needs it
+        page = browser.new_page(viewport={"width": 1280, "height": 800}, bypass_csp=True)
+        yield page
+        browser.close()
+
+
+def wait_until(predicate, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise AssertionError("condition not met in time")
+        time.sleep(0.02)
+
+
+def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
+    session = KinematicSession()
+    with ServerThread(session) as host:
+        server = host.server
+        page.goto(server.control_url)
+        page.wait_for_function("window.cocarry.role === 'controller'", timeout=10000)
+        page.wait_for_function("window.cocarry.frame !== null", timeout=10000)
+        page.click("#start")
+        wait_until(lambda: server.run.running)
+        page.locator("body").click(position={"x": 5, "y": 5})
+        page.keyboard.down("ArrowUp")
+        # the door is the gap of the wall at x = 2 m; the table's centre starts at x = 0
+        wait_until(lambda: session.x > 2.0 + 0.6, timeout=20.0)
+        page.keyboard.up("ArrowUp")
+        wait_until(lambda: session.primitive == "stop")
+        assert abs(session.y) < 0.05  # straight through the 1.4 m door
+        assert session.robot_leads
+        page.wait_for_function("window.cocarry.frame.primitive === 'stop'", timeout=5000)
+        assert page.inner_text("#role") == "leader"
+        frames_per_s = page.evaluate("window.cocarry.fps")
+        assert frames_per_s >= 30
+        page.screenshot(path=str(tmp_path / "page.png"))
+        # closing the page loses the input: the robot stops, the loss is logged
+        page.keyboard.down("ArrowUp")
+        wait_until(lambda: session.primitive == "walk")
+        page.close()
+        wait_until(lambda: session.primitive == "stop")
+        lost = [e for e in host.logs[-1].events if e[1] == "input_lost"]
+        assert len(lost) == 1
+        assert lost[0][2] == "page closed"
+
+
+def test_spectator_page_has_no_control(page):
+    session = KinematicSession()
+    with ServerThread(session) as host:
+        page.goto(host.server.url)
+        page.wait_for_function("window.cocarry.frame !== null", timeout=10000)
+        assert page.inner_text("#role-badge") == "spectator"
+        assert page.is_disabled("#start")
+        page.keyboard.down("ArrowUp")
+        time.sleep(0.3)
+        assert not host.server.run.running
+        assert session.x == 0.0

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
@@ -224,6 +225,10 @@ class DyadSimulator:
         else:
             human_role = "leader" if self.partner.leading else "follower"
         return (str(primitive) if primitive else "none", planner, str(role), intention, human_role)
+
+    def frame(self) -> pd.DataFrame:
+        """The run's log so far, in the log schema."""
+        return self.recorder.frame()
 
     def run(self, progress: Callable[[float], Any] | None = None) -> None:
         """Step until the scenario ends; ``progress`` gets the fraction done now and then."""

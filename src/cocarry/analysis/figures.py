@@ -1,0 +1,177 @@
+"""Figures of a run, equivalent to the paper's Fig. 5, 6 and 7, plus a primitive timeline."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
+
+from cocarry.planning.primitive import Primitive  # noqa: E402
+from cocarry.simulation.world.collision import rectangle_corners  # noqa: E402
+from cocarry.simulation.world.door import Door  # noqa: E402
+from cocarry.simulation.world.wall import Wall  # noqa: E402
+
+_COLORS = {
+    "stop": "#7f7f7f",
+    "walk": "#1f77b4",
+    "side": "#2ca02c",
+    "turn": "#d62728",
+    "walk_turn": "#9467bd",
+    "none": "#ffffff",
+}
+
+
+def _switch_times(frame: pd.DataFrame) -> list[float]:
+    role = frame["role"].astype(str).to_numpy()
+    idx = np.flatnonzero(role[1:] != role[:-1]) + 1
+    return [float(frame["t"].iloc[i]) for i in idx]
+
+
+def _mark_switches(ax: plt.Axes, frame: pd.DataFrame) -> None:
+    for t in _switch_times(frame):
+        ax.axvline(t, color="k", ls=":", lw=1)
+        ax.text(t, ax.get_ylim()[1], " role switch", va="top", fontsize=8)
+
+
+def draw_world(ax: plt.Axes, walls: Sequence[Wall], doors: Sequence[Door]) -> None:
+    """Walls as filled rectangles, doors labelled."""
+    for w in walls:
+        corners = rectangle_corners(
+            np.array(w.center), np.array([0.5 * w.length, 0.5 * w.thickness]), w.angle
+        )
+        ax.add_patch(Polygon(corners, closed=True, color="#444444"))
+    for d in doors:
+        ax.annotate(d.name, d.center, textcoords="offset points", xytext=(6, 6), fontsize=8)
+
+
+def trajectory_figure(
+    frame: pd.DataFrame,
+    walls: Sequence[Wall],
+    doors: Sequence[Door],
+    table_size: tuple[float, float],
+    path: Path,
+    footprints: tuple[float, float] = (0.3, 0.25),
+) -> None:
+    """Fig. 5: X against Xd in the plane, with walls, doors and table outlines."""
+    fig, ax = plt.subplots(figsize=(7, 6))
+    draw_world(ax, walls, doors)
+    run = frame[frame["running"] > 0]
+    length, width = table_size
+    half = np.array([0.5 * length, 0.5 * width])
+    step = max(1, len(run) // 14)
+    for _, row in run.iloc[::step].iterrows():
+        yaw = row["hands_yaw"]
+        u = np.array([np.cos(yaw), np.sin(yaw)])
+        center = np.array([row["hands_x"], row["hands_y"]]) + half[0] * u
+        ax.add_patch(
+            Polygon(rectangle_corners(center, half, yaw), closed=True, fill=False, ec="#bbbbbb", lw=0.8)
+        )
+        ax.add_patch(Circle((row["robot_body_x"], row["robot_body_y"]), footprints[0], fill=False, ec="#ff9f40", lw=0.6))
+        if np.isfinite(row["human_body_x"]):
+            ax.add_patch(Circle((row["human_body_x"], row["human_body_y"]), footprints[1], fill=False, ec="#40a0ff", lw=0.6))
+    ax.plot(run["X_x"], run["X_y"], "k-", lw=1.5, label="X (admittance output)")
+    ax.plot(run["Xd_x"], run["Xd_y"], ":", color="#56b4e9", lw=2, label="Xd (planner)")
+    hit = run[(run["collision_table"] + run["collision_robot"] + run["collision_human"]) > 0]
+    if len(hit):
+        ax.plot(hit["X_x"], hit["X_y"], "rx", ms=4, label="collision")
+    ax.plot(run["X_x"].iloc[0], run["X_y"].iloc[0], "o", color="gold", label="start")
+    ax.plot(run["X_x"].iloc[-1], run["X_y"].iloc[-1], "o", color="red", label="end")
+    switches = _switch_times(run)
+    for t in switches:
+        row = run[run["t"] >= t].iloc[0]
+        ax.plot(row["X_x"], row["X_y"], "s", color="k", mfc="none", label="role switch")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Object trajectory: X and Xd (cf. Fig. 5)")
+    ax.legend(loc="best", fontsize=8)
+    ax.autoscale_view()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
+    """Fig. 6: frontal velocity, dX and dXd."""
+    run = frame[frame["running"] > 0]
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    a1.plot(run["t"], run["v_frontal"], "k-", lw=1)
+    a1.set_ylabel("dX frontal (m/s)")
+    a2.plot(run["t"], run["vd_frontal"], color="#56b4e9", lw=1.5)
+    a2.set_ylabel("dXd frontal (m/s)")
+    a2.set_xlabel("t (s)")
+    for ax in (a1, a2):
+        ax.grid(alpha=0.3)
+        _mark_switches(ax, run)
+    a1.set_title("Object velocity on the robot's frontal axis (cf. Fig. 6)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def force_figure(frame: pd.DataFrame, path: Path) -> None:
+    """Fig. 7: robot frontal force against the passive force -B dX."""
+    run = frame[frame["running"] > 0]
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    ax.plot(run["t"], run["passive_force_frontal"], color="#aaaaaa", lw=1.5, label="passive -B dX")
+    ax.plot(run["t"], run["force_frontal"], "k-", lw=1, label="robot force F")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("frontal force (N)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    _mark_switches(ax, run)
+    ax.set_title("Force applied by the robot on the frontal axis (cf. Fig. 7)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
+    """The primitive the robot plays against the leader's ground-truth intention."""
+    fig, ax = plt.subplots(figsize=(8, 2.6))
+    t = frame["t"].to_numpy()
+    for row, column in ((1, "primitive"), (0, "intention")):
+        words = frame[column].astype(str).to_numpy()
+        edges = np.flatnonzero(words[1:] != words[:-1]) + 1
+        starts = np.concatenate(([0], edges))
+        ends = np.concatenate((edges, [len(words) - 1]))
+        for a, b in zip(starts, ends, strict=True):
+            ax.barh(row, t[b] - t[a], left=t[a], color=_COLORS.get(words[a], "#eeeeee"), edgecolor="none")
+    ax.set_yticks([0, 1], ["intention (truth)", "robot primitive"])
+    handles = [plt.Rectangle((0, 0), 1, 1, color=_COLORS[p.value]) for p in Primitive]
+    ax.legend(handles, [p.value for p in Primitive], ncol=5, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.35))
+    ax.set_xlabel("t (s)")
+    _mark_switches(ax, frame)
+    ax.set_title("Primitive timeline")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def write_figures(
+    frame: pd.DataFrame,
+    folder: Path,
+    walls: Sequence[Wall],
+    doors: Sequence[Door],
+    table_size: tuple[float, float],
+) -> list[Path]:
+    """All figures of a run into ``folder``; returns their paths."""
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = [
+        folder / "trajectory.png",
+        folder / "velocity_frontal.png",
+        folder / "force_frontal.png",
+        folder / "primitives.png",
+    ]
+    trajectory_figure(frame, walls, doors, table_size, paths[0])
+    velocity_figure(frame, paths[1])
+    force_figure(frame, paths[2])
+    primitive_figure(frame, paths[3])
+    return paths

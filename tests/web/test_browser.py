@@ -22,6 +22,7 @@ from cocarry.web import (
     WebParameters,
     WebServer,
 )
+from cocarry.web.dyad_session import DyadSession
 
 CHROMIUM = Path("/usr/bin/chromium")
 ARGS = [
@@ -95,7 +96,7 @@ def wait_until(predicate, timeout: float = 10.0) -> None:
 
 
 def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
-    session = KinematicSession()
+    session = DyadSession()  # two_doors, pilot mode: door 1 is the gap at x = 2.4 m
     with ServerThread(session) as host:
         server = host.server
         page.goto(server.control_url)
@@ -105,12 +106,16 @@ def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
         wait_until(lambda: server.run.running)
         page.locator("body").click(position={"x": 5, "y": 5})
         page.keyboard.down("ArrowUp")
-        # the door is the gap of the wall at x = 2 m; the table's centre starts at x = 0
-        wait_until(lambda: session.x > 2.0 + 0.6, timeout=20.0)
+        # X, the robot's hands, starts at x = 0 with the table ahead of it (to x = 1.2 m):
+        # past x = 2.5 m the whole table has gone through door 1
+        wait_until(lambda: session.sim.servo.pose[0] > 2.5, timeout=30.0)
         page.keyboard.up("ArrowUp")
-        wait_until(lambda: session.primitive == "stop")
-        assert abs(session.y) < 0.05  # straight through the 1.4 m door
+        wait_until(lambda: session.frame()["primitive"] == "stop")
+        pose = session.sim.servo.pose
+        assert abs(pose[1]) < 0.1  # straight through the 1.1 m door
+        assert session.sim.collisions == 0
         assert session.robot_leads
+        assert session.sim.controller.roles.planner.name == "joystick"
         page.wait_for_function("window.cocarry.frame.primitive === 'stop'", timeout=5000)
         assert page.inner_text("#role") == "leader"
         frames_per_s = page.evaluate("window.cocarry.fps")
@@ -118,9 +123,10 @@ def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
         page.screenshot(path=str(tmp_path / "page.png"))
         # closing the page loses the input: the robot stops, the loss is logged
         page.keyboard.down("ArrowUp")
-        wait_until(lambda: session.primitive == "walk")
+        wait_until(lambda: session.frame()["primitive"] == "walk")
         page.close()
-        wait_until(lambda: session.primitive == "stop")
+        wait_until(lambda: session.frame()["primitive"] == "stop")
+        assert not session.device.state.connected
         lost = [e for e in host.logs[-1].events if e[1] == "input_lost"]
         assert len(lost) == 1
         assert lost[0][2] == "page closed"

@@ -7,12 +7,17 @@ from cocarry.web.client_message import (
     InputMessage,
     parse_client_message,
 )
+from cocarry.web.dyad_session import DyadSession
+from cocarry.web.footstep_trail import FootstepTrail
 from cocarry.web.invalid_message import InvalidMessage
 from cocarry.web.kinematic_session import KinematicSession
+from cocarry.web.live_intention import LiveIntention
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
 from cocarry.web.loop_statistics import LoopStatistics
+from cocarry.web.parquet_session_log import ParquetSessionLog, recover_logs
 from cocarry.web.realtime_loop import RealtimeLoop
+from cocarry.web.serve import add_serve_arguments, serve, serve_command
 from cocarry.web.session_log import NullSessionLog, SessionLog
 from cocarry.web.session_token import SessionToken
 from cocarry.web.web_parameters import WebParameters
@@ -21,19 +26,27 @@ from cocarry.web.web_server import WebServer, is_loopback
 __all__ = [
     "ClientMessage",
     "CommandMessage",
+    "DyadSession",
+    "FootstepTrail",
     "HelloMessage",
     "InputMessage",
     "InvalidMessage",
     "KinematicSession",
+    "LiveIntention",
     "LiveRun",
     "LiveSession",
     "LoopStatistics",
     "NullSessionLog",
+    "ParquetSessionLog",
     "RealtimeLoop",
     "SessionLog",
     "SessionToken",
     "WebParameters",
     "WebServer",
+    "add_serve_arguments",
     "is_loopback",
     "parse_client_message",
+    "recover_logs",
+    "serve",
+    "serve_command",
 ]

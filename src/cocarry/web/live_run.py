@@ -64,6 +64,7 @@ class LiveRun:
         self.last_state = JoystickState(connected=False)
         self.log = self._log_factory(self.scenario, self.mode)
         self.session.load(self.scenario, self.mode)
+        self._robot_leads = self.session.robot_leads
 
     # -- the controlling page ------------------------------------------------------------
 
@@ -122,6 +123,7 @@ class LiveRun:
         self.running = False
         self.keyboard.reset()
         self.log = self._log_factory(scenario, mode)
+        self._robot_leads = self.session.robot_leads
         logger.info("loaded scenario %r in %s mode", scenario, mode)
 
     # -- the control loop ----------------------------------------------------------------
@@ -134,12 +136,14 @@ class LiveRun:
         self._track_connection(state)
         self.last_state = state
         leadership = Button.LEADERSHIP in state
-        if leadership and not self._leadership_held and self.running:
+        pressed = leadership and not self._leadership_held and self.running
+        if pressed and not self.session.handles_leadership_key:
             self._set_robot_leads(not self.session.robot_leads)
         self._leadership_held = leadership
         if self.running:
             self.session.step(state)
             self.log.append(self.session.telemetry())
+            self._track_role()
 
     def frame(self) -> dict[str, Any]:
         """What the pages see: the session's frame plus the run's status."""
@@ -162,8 +166,18 @@ class LiveRun:
     def _set_robot_leads(self, robot_leads: bool) -> None:
         if robot_leads == self.session.robot_leads:
             return
-        self.session.set_robot_leads(robot_leads)
-        role = "leader" if robot_leads else "follower"
+        try:
+            self.session.set_robot_leads(robot_leads)
+        except CocarryError as exc:
+            raise InvalidMessage(str(exc)) from None
+        self._track_role()
+
+    def _track_role(self) -> None:
+        leads = self.session.robot_leads
+        if leads == self._robot_leads:
+            return
+        self._robot_leads = leads
+        role = "leader" if leads else "follower"
         logger.info("t=%.3f s: robot is now %s", self.session.time_s, role)
         self.log.event(self.session.time_s, "role", role)
 

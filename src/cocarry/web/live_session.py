@@ -22,6 +22,10 @@ class LiveSession(ABC):
     #: Control period in [s] (200 Hz in the paper's setting).
     period_s: float = 0.005
 
+    #: True when the session toggles the roles on the leadership key itself (the dyad
+    #: simulator's role manager does); else the live run toggles them on the key's press.
+    handles_leadership_key: bool = False
+
     @abstractmethod
     def scenarios(self) -> tuple[str, ...]:
         """Names of the scenarios that :meth:`load` accepts; the first is the default."""

@@ -1,0 +1,161 @@
+"""A live run logged in the run-log format of ``cocarry run``, safe against abrupt stops."""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import queue
+import shutil
+import threading
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
+from cocarry.analysis.run_log import load_log, save_log
+from cocarry.web.session_log import SessionLog
+
+logger = logging.getLogger(__name__)
+
+LOG_NAME = "log.parquet"
+PARTS = "parts"
+EVENTS = "events.jsonl"
+
+
+class ParquetSessionLog(SessionLog):
+    """Rows go to ``<run>/parts/part-NNNNNN.parquet`` every ``chunk_rows``; the end joins them.
+
+    Each part is a complete log in the schema of :mod:`cocarry.analysis.log_schema` (written to
+    a temporary name, then renamed), written by a background thread so the real-time loop never
+    waits on the disk. Events go to ``events.jsonl`` at once. :meth:`close` writes the rows
+    still buffered, joins the parts into ``<run>/log.parquet`` (what ``cocarry plot`` reads)
+    and removes them. If the server is killed, the parts stay; :func:`recover_logs` (run by
+    ``cocarry serve`` at start, or by hand) joins them: at most the last chunk (1 s) is lost.
+
+    Args:
+        folder: The run's folder (created).
+        metadata: Stored in the Parquet metadata (scenario, seed, mode, ...).
+        chunk_rows: Rows per part (200: one second at 200 Hz).
+    """
+
+    def __init__(self, folder: Path, metadata: Mapping[str, Any], chunk_rows: int = 200) -> None:
+        self.folder = Path(folder)
+        (self.folder / PARTS).mkdir(parents=True, exist_ok=True)
+        self.metadata = dict(metadata)
+        (self.folder / "metadata.json").write_text(json.dumps(self.metadata))
+        self.chunk_rows = chunk_rows
+        self._rows: list[Mapping[str, float | str]] = []
+        self._parts = 0
+        self._closed = False
+        self._events = (self.folder / EVENTS).open("a", encoding="utf-8")
+        self._queue: queue.Queue[list[Mapping[str, float | str]] | None] = queue.Queue()
+        self._writer = threading.Thread(target=self._write_parts, daemon=True)
+        self._writer.start()
+
+    @classmethod
+    def create(cls, root: Path, scenario: str, mode: str, seed: int = 0) -> ParquetSessionLog:
+        """A new run folder ``root/live-<date>-<scenario>-<mode>``."""
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        folder = Path(root) / f"live-{stamp}-{scenario}-{mode}"
+        n = 1
+        while folder.exists():
+            n += 1
+            folder = Path(root) / f"live-{stamp}-{scenario}-{mode}-{n}"
+        metadata = {"scenario": scenario, "seed": seed, "follower": "proactive", "backend": "live"}
+        metadata["mode"] = mode
+        logger.info("logging the live run to %s", folder)
+        return cls(folder, metadata)
+
+    def append(self, row: Mapping[str, float | str]) -> None:
+        if self._closed or not row:
+            return
+        self._rows.append(row)
+        if len(self._rows) >= self.chunk_rows:
+            self._queue.put(self._rows)
+            self._rows = []
+
+    def event(self, time_s: float, kind: str, detail: str = "") -> None:
+        if self._closed:
+            return
+        record = {"t": time_s, "event": kind, "detail": detail, "wall_time": time.time()}
+        self._events.write(json.dumps(record) + "\n")
+        self._events.flush()
+        os.fsync(self._events.fileno())
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        if self._rows:
+            self._queue.put(self._rows)
+            self._rows = []
+        self._queue.put(None)
+        self._writer.join()
+        self._events.close()
+        join_parts(self.folder)
+
+    def _write_parts(self) -> None:
+        while True:
+            rows = self._queue.get()
+            if rows is None:
+                return
+            path = self.folder / PARTS / f"part-{self._parts:06d}.parquet"
+            tmp = path.with_suffix(".tmp")
+            save_log(rows_to_frame(rows), tmp, self.metadata)
+            os.replace(tmp, path)
+            self._parts += 1
+
+
+def rows_to_frame(rows: list[Mapping[str, float | str]]) -> pd.DataFrame:
+    """Rows of telemetry -> a frame with exactly the schema's columns (missing: NaN, "none")."""
+    data: dict[str, Any] = {}
+    for name in NUMERIC_NAMES:
+        data[name] = np.array([float(r.get(name, np.nan)) for r in rows], dtype=float)
+    for name in TEXT_NAMES:
+        data[name] = pd.Categorical([str(r.get(name, "none")) for r in rows])
+    return pd.DataFrame(data)
+
+
+def join_parts(folder: Path) -> Path | None:
+    """Join ``folder/parts/*.parquet`` into ``folder/log.parquet``; returns it (None: no rows)."""
+    folder = Path(folder)
+    parts = sorted((folder / PARTS).glob("part-*.parquet"))
+    target = folder / LOG_NAME
+    if not parts:
+        shutil.rmtree(folder / PARTS, ignore_errors=True)
+        return target if target.exists() else None
+    frames: list[pd.DataFrame] = []
+    metadata: dict[str, Any] = {}
+    for part in parts:
+        frame, metadata = load_log(part)
+        frames.append(frame)
+    joined = pd.concat(frames, ignore_index=True)
+    for name in TEXT_NAMES:
+        joined[name] = pd.Categorical(joined[name].astype(str))
+    metadata.pop("cocarry_schema", None)
+    tmp = folder / (LOG_NAME + ".tmp")
+    save_log(joined, tmp, metadata)
+    os.replace(tmp, target)
+    shutil.rmtree(folder / PARTS, ignore_errors=True)
+    return target
+
+
+def recover_logs(root: Path) -> list[Path]:
+    """Join the parts left by killed servers under ``root``; returns the logs written."""
+    out: list[Path] = []
+    root = Path(root)
+    if not root.is_dir():
+        return out
+    for parts in sorted(root.glob(f"live-*/{PARTS}")):
+        path = join_parts(parts.parent)
+        if path is not None:
+            logger.warning(
+                "recovered the live run log %s (the server had been stopped abruptly)", path
+            )
+            out.append(path)
+    return out

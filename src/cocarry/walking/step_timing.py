@@ -8,7 +8,9 @@ reference is given and ``"stop"`` otherwise:
   ZMP onto the first support foot) -> swing (single support) -> transfer (the double support
   that ends each step) -> swing ...
 - on ``"stop"``, the swing in progress ends freely, then a closing swing puts the last foot
-  beside the other one, and the robot stands.
+  beside the other one, and the robot stands. A closing swing always ends standing: if the
+  reference came back meanwhile, walking restarts from there with a starting double support,
+  long enough to bring the CoM over the first support foot.
 """
 
 from __future__ import annotations
@@ -31,18 +33,26 @@ class TimingPhase(StrEnum):
 
 
 #: (from, event, to, immediate). Immediate rows apply to the current sample as soon as the
-#: event is seen; the others apply when the phase has elapsed.
+#: event is seen; the others apply when the phase has elapsed. ``stop_ready`` is ``stop`` once
+#: the last swing's landing was still free while the stop was requested: only then is the
+#: next swing the closing one (its place is fixed, so the previous landing must have been
+#: chosen knowing it); otherwise one more free step is taken first.
 TRANSITIONS: tuple[tuple[TimingPhase, str, TimingPhase, bool], ...] = (
     (TimingPhase.STANDING, "walk", TimingPhase.STARTING, True),
     (TimingPhase.STANDING, "stop", TimingPhase.STANDING, False),
+    (TimingPhase.STANDING, "stop_ready", TimingPhase.STANDING, False),
     (TimingPhase.STARTING, "walk", TimingPhase.SWING, False),
     (TimingPhase.STARTING, "stop", TimingPhase.STANDING, True),
+    (TimingPhase.STARTING, "stop_ready", TimingPhase.STANDING, True),
     (TimingPhase.SWING, "walk", TimingPhase.TRANSFER, False),
     (TimingPhase.SWING, "stop", TimingPhase.TRANSFER, False),
-    (TimingPhase.CLOSING_SWING, "walk", TimingPhase.TRANSFER, False),
+    (TimingPhase.SWING, "stop_ready", TimingPhase.TRANSFER, False),
+    (TimingPhase.CLOSING_SWING, "walk", TimingPhase.STANDING, False),
     (TimingPhase.CLOSING_SWING, "stop", TimingPhase.STANDING, False),
+    (TimingPhase.CLOSING_SWING, "stop_ready", TimingPhase.STANDING, False),
     (TimingPhase.TRANSFER, "walk", TimingPhase.SWING, False),
-    (TimingPhase.TRANSFER, "stop", TimingPhase.CLOSING_SWING, False),
+    (TimingPhase.TRANSFER, "stop", TimingPhase.SWING, False),
+    (TimingPhase.TRANSFER, "stop_ready", TimingPhase.CLOSING_SWING, False),
 )
 
 _ELAPSED = {(a, e): b for a, e, b, immediate in TRANSITIONS if not immediate}
@@ -60,12 +70,14 @@ class TimingState:
         support_side: Support foot in a swing; the newly landed foot in a transfer; the first
             support foot while starting; unused while standing.
         step_index: Number of landings since the start.
+        stop_ready: A stop was requested while the last swing's landing was still free.
     """
 
     phase: TimingPhase = TimingPhase.STANDING
     samples_left: int = 1
     support_side: FootSide = FootSide.RIGHT
     step_index: int = 0
+    stop_ready: bool = False
 
     @property
     def is_swing(self) -> bool:
@@ -98,9 +110,11 @@ class StepTiming:
         }
 
     @staticmethod
-    def event(walking_requested: bool) -> str:
-        """The machine's event for a request."""
-        return "walk" if walking_requested else "stop"
+    def event(walking_requested: bool, state: TimingState | None = None) -> str:
+        """The machine's event for a request in ``state``."""
+        if walking_requested:
+            return "walk"
+        return "stop_ready" if state is not None and state.stop_ready else "stop"
 
     def on_request(
         self, state: TimingState, walking_requested: bool, first_support: FootSide
@@ -112,17 +126,23 @@ class StepTiming:
             walking_requested: True for a non-zero reference.
             first_support: Support foot of the first swing if walking starts now.
         """
-        target = _IMMEDIATE.get((state.phase, self.event(walking_requested)))
-        if target is None:
-            return state
-        side = first_support if target is TimingPhase.STARTING else state.support_side
-        return TimingState(target, self._durations[target], side, state.step_index)
+        target = _IMMEDIATE.get((state.phase, self.event(walking_requested, state)))
+        if target is not None:
+            side = first_support if target is TimingPhase.STARTING else state.support_side
+            state = TimingState(target, self._durations[target], side, state.step_index)
+        if walking_requested:
+            ready = False
+        elif state.phase is TimingPhase.SWING:
+            ready = state.stop_ready or state.samples_left > self.params.freeze_samples
+        else:
+            ready = state.stop_ready
+        return state if ready == state.stop_ready else replace(state, stop_ready=ready)
 
     def following(self, state: TimingState, walking_requested: bool) -> TimingState:
         """The next interval, the event being the request at the boundary."""
         if state.samples_left > 1 and state.phase is not TimingPhase.STANDING:
             return replace(state, samples_left=state.samples_left - 1)
-        target = _ELAPSED.get((state.phase, self.event(walking_requested)))
+        target = _ELAPSED.get((state.phase, self.event(walking_requested, state)))
         if target is None:
             # Only an immediate transition leaves this state: see on_request.
             return replace(state, samples_left=1)
@@ -130,12 +150,20 @@ class StepTiming:
         if state.is_swing:
             # Touchdown of the swing foot: it becomes the new support.
             side, index = side.other, index + 1
-        return TimingState(target, self._durations[target], side, index)
+        ready = state.stop_ready and target is TimingPhase.TRANSFER
+        return TimingState(target, self._durations[target], side, index, ready)
 
-    def preview(self, state: TimingState, walking_requested: bool, count: int) -> list[TimingState]:
+    def preview(
+        self,
+        state: TimingState,
+        walking_requested: bool,
+        count: int,
+        first_support: FootSide = FootSide.RIGHT,
+    ) -> list[TimingState]:
         """``count`` intervals from ``state`` (included), the request held constant."""
         out = [state]
         for _ in range(count - 1):
             state = self.following(state, walking_requested)
+            state = self.on_request(state, walking_requested, first_support)
             out.append(state)
         return out

@@ -105,6 +105,10 @@ class SupportPreview:
         variable_landings: Landing index of each footstep variable.
         kinematic_pairs: (landing var, parent foothold id) of each free landing.
         support_foothold: (N,) the foothold each instant's polygon is attached to.
+        terminal_capture: The horizon ends standing: the MPC then keeps the capture point
+            of the last instant near the centre of the last polygon, so that the robot stops.
+        terminal_side: Lateral sign (+1 left, -1 right) of the support foot at t_N, 0 for two
+            feet.
     """
 
     states: tuple[TimingState, ...]
@@ -119,6 +123,8 @@ class SupportPreview:
     variable_landings: tuple[int, ...]
     kinematic_pairs: tuple[tuple[int, int], ...]
     support_foothold: IntArray
+    terminal_capture: bool = False
+    terminal_side: float = 0.0
 
     @property
     def n_footsteps(self) -> int:
@@ -215,6 +221,11 @@ class SupportPreview:
                 fh_var[fh] = fh_var[p]
                 yaw[fh] = yaw[p]
 
+        def side_of(fh: int) -> float:
+            if fh < 2:
+                return 1.0 if fh == 0 else -1.0
+            return landings[fh - 2].side.lateral_sign
+
         hx = params.foot_length_m / 2 - params.zmp_margin_x_m
         hy = params.foot_width_m / 2 - params.zmp_margin_y_m
         centre_var = fh_var[support].copy()
@@ -244,4 +255,6 @@ class SupportPreview:
             variable_landings=tuple(variable_landings),
             kinematic_pairs=pairs,
             support_foothold=support,
+            terminal_capture=bool(pair_partner[N - 1] >= 0),
+            terminal_side=0.0 if pair_partner[N - 1] >= 0 else side_of(int(support[N - 1])),
         )

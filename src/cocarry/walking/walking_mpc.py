@@ -77,6 +77,7 @@ class WalkingMPC:
         self.lipm = LinearInvertedPendulum(params.com_height_m, params.gravity_m_s2)
         N = self.N = params.horizon_samples
         P = self.lipm.prediction_matrices(params.sampling_period_s, N)
+        self.Pps, self.Ppu = P["position"]
         self.Pvs, self.Pvu = P["velocity"]
         self.Pzs, self.Pzu = P["zmp"]
         a, b, c = params.velocity_weight, params.jerk_weight, params.zmp_centring_weight
@@ -85,6 +86,10 @@ class WalkingMPC:
         self._Qjj = a * self.Pvu.T @ self.Pvu + b * np.eye(N) + c * self.Pzu.T @ self.Pzu
         self._Gv = a * self.Pvu.T
         self._Gz = c * self.Pzu.T
+        # Capture point of the last instant, xi = c + c_d / omega (Englsberger's DCM).
+        omega = self.lipm.omega_rad_s
+        self._xi_s = self.Pps[-1] + self.Pvs[-1] / omega
+        self._xi_u = self.Ppu[-1] + self.Pvu[-1] / omega
         self._hessians: dict[tuple[int, ...], tuple[FloatArray, FloatArray]] = {}
         self._previous_jerk: FloatArray | None = None
         self._previous_steps: dict[int, tuple[float, float]] = {}
@@ -153,9 +158,11 @@ class WalkingMPC:
         g[2 * N + m :] = cV @ ey
 
         n_kin = len(preview.kinematic_pairs)
-        A = np.zeros((2 * N + 2 * n_kin, n))
-        lower = np.empty(2 * N + 2 * n_kin)
-        upper = np.empty(2 * N + 2 * n_kin)
+        n_cap = 2
+        n_rows = 2 * N + 2 * n_kin + n_cap
+        A = np.zeros((n_rows, n))
+        lower = np.empty(n_rows)
+        upper = np.empty(n_rows)
         C = np.cos(preview.polygon_yaw)[:, None]
         S = np.sin(preview.polygon_yaw)[:, None]
         # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
@@ -208,6 +215,39 @@ class WalkingMPC:
             lower[row + 1] = y_lo + shift_y
             upper[row + 1] = y_hi + shift_y
             row += 2
+
+        # Not in Herdt 2010: bounds on the capture point xi = c + c_d / omega at t_N, in the
+        # frame of the last polygon. When the plan ends standing, xi lies near the centre of
+        # the final double support, so the robot comes to rest with a stability margin
+        # (Herdt's cost alone may stop the CoM on an edge). Otherwise the next step must be
+        # able to catch xi: it may not pass the outer edge of the support foot (the other
+        # foot cannot land beyond it) and stays within the reach of a step.
+        k = N - 1
+        hxk, hyk = float(hx[k]), float(hy[k])
+        if preview.terminal_capture:
+            rx = min(hxk, p.stop_capture_half_extent_m)
+            ry = min(hyk, p.stop_capture_half_extent_m)
+            bx, by = (-rx, rx), (-ry, ry)
+        else:
+            bx = (-p.step_backward_max_m - hxk, p.step_forward_max_m + hxk)
+            reach = p.step_lateral_max_m + hyk
+            by = (-reach, hyk) if preview.terminal_side > 0 else (-hyk, reach)
+        cN, sN = float(c[k]), float(s[k])
+        ux = self._xi_s @ com_x - preview.centre_offset[k, 0]
+        uy = self._xi_s @ com_y - preview.centre_offset[k, 1]
+        A[row, :N] = cN * self._xi_u
+        A[row, N : 2 * N] = sN * self._xi_u
+        A[row + 1, :N] = -sN * self._xi_u
+        A[row + 1, N : 2 * N] = cN * self._xi_u
+        var = int(preview.centre_var[k])
+        if var >= 0:
+            A[row, 2 * N + var] = -cN
+            A[row, 2 * N + m + var] = -sN
+            A[row + 1, 2 * N + var] = sN
+            A[row + 1, 2 * N + m + var] = -cN
+        cu, cv = cN * ux + sN * uy, cN * uy - sN * ux
+        lower[row], upper[row] = bx[0] - cu, bx[1] - cu
+        lower[row + 1], upper[row + 1] = by[0] - cv, by[1] - cv
         return WalkingQP(H, g, A, lower, upper, m)
 
     def _warm_start(self, preview: SupportPreview) -> FloatArray | None:

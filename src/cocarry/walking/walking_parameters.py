@@ -40,7 +40,7 @@ class WalkingParameters(Parameters):
         0.1, "s", "double support at the end of each step", gt=0
     )
     start_double_support_s: float = param(
-        0.2, "s", "double support before the first lift-off when walking starts", gt=0
+        0.4, "s", "double support before the first lift-off when walking starts", gt=0
     )
     landing_freeze_s: float = param(
         0.1, "s", "the swing foot's landing is frozen this long before touchdown", ge=0
@@ -56,6 +56,12 @@ class WalkingParameters(Parameters):
     )
     zmp_margin_x_m: float = param(0.02, "m", "ZMP security margin along the foot length", ge=0)
     zmp_margin_y_m: float = param(0.02, "m", "ZMP security margin along the foot width", ge=0)
+    stop_capture_half_extent_m: float = param(
+        0.03,
+        "m",
+        "when the plan ends standing, the final capture point lies within this of the centre",
+        gt=0,
+    )
     # Kinematic polygon of a footstep in the frame of the previous foot (left foot relative
     # to the right one; mirrored in y for the right foot).
     step_forward_max_m: float = param(0.45, "m", "longest step forward", gt=0)

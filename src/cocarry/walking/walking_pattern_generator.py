@@ -106,6 +106,8 @@ class WalkingPatternGenerator:
         self._plan_steps: dict[int, FloatArray] = {}
         self._footsteps: tuple[Footstep, ...] = ()
         self._last: MPCSolution | None = None
+        #: Support geometry of the last solve (for inspection and tests).
+        self.last_preview: SupportPreview | None = None
         self._last_status = "not solved"
         self.failures = 0
 
@@ -230,7 +232,9 @@ class WalkingPatternGenerator:
     ) -> tuple[MPCSolution, SupportPreview]:
         p = self.params
         N, T = p.horizon_samples, p.sampling_period_s
-        states = self.timing.preview(self.timing_state, walking, N + 1)
+        states = self.timing.preview(
+            self.timing_state, walking, N + 1, self._first_support(reference)
+        )
         landings = previewed_landings(states, p)
         wz = reference[2]
         ref_yaws = [
@@ -268,6 +272,7 @@ class WalkingPatternGenerator:
         )
         solution = self.mpc.solve(self.com[0], self.com[1], preview, vref)
         self._last = solution
+        self.last_preview = preview
         return solution, preview
 
     def _ground_pose(self, side: FootSide) -> FloatArray:

@@ -38,7 +38,7 @@ class EvdevGamepadParameters(Parameters):
         gt=0.0,
         le=1.0,
     )
-    mapping: GamepadMapping = param(GamepadMapping(), "-", "evdev codes -> logical buttons")  # noqa: RUF009 - frozen, immutable default
+    mapping: GamepadMapping = param(GamepadMapping(), "-", "evdev codes -> logical buttons")
 
 
 class EvdevGamepad(InputDevice):

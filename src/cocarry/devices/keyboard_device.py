@@ -28,7 +28,7 @@ class KeyboardParameters(Parameters):
         gt=0.0,
         le=5.0,
     )
-    mapping: KeyboardMapping = param(KeyboardMapping(), "-", "key names -> logical buttons")  # noqa: RUF009 - frozen, immutable default
+    mapping: KeyboardMapping = param(KeyboardMapping(), "-", "key names -> logical buttons")
 
 
 class KeyboardDevice(InputDevice):

@@ -8,15 +8,15 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.patches import Circle, Polygon
 
-from cocarry.planning.primitive import Primitive  # noqa: E402
-from cocarry.simulation.world.collision import rectangle_corners  # noqa: E402
-from cocarry.simulation.world.door import Door  # noqa: E402
-from cocarry.simulation.world.wall import Wall  # noqa: E402
+from cocarry.planning.primitive import Primitive
+from cocarry.simulation.world.collision import rectangle_corners
+from cocarry.simulation.world.door import Door
+from cocarry.simulation.world.wall import Wall
 
 _COLORS = {
     "stop": "#7f7f7f",
@@ -71,11 +71,29 @@ def trajectory_figure(
         u = np.array([np.cos(yaw), np.sin(yaw)])
         center = np.array([row["hands_x"], row["hands_y"]]) + half[0] * u
         ax.add_patch(
-            Polygon(rectangle_corners(center, half, yaw), closed=True, fill=False, ec="#bbbbbb", lw=0.8)
+            Polygon(
+                rectangle_corners(center, half, yaw), closed=True, fill=False, ec="#bbbbbb", lw=0.8
+            )
         )
-        ax.add_patch(Circle((row["robot_body_x"], row["robot_body_y"]), footprints[0], fill=False, ec="#ff9f40", lw=0.6))
+        ax.add_patch(
+            Circle(
+                (row["robot_body_x"], row["robot_body_y"]),
+                footprints[0],
+                fill=False,
+                ec="#ff9f40",
+                lw=0.6,
+            )
+        )
         if np.isfinite(row["human_body_x"]):
-            ax.add_patch(Circle((row["human_body_x"], row["human_body_y"]), footprints[1], fill=False, ec="#40a0ff", lw=0.6))
+            ax.add_patch(
+                Circle(
+                    (row["human_body_x"], row["human_body_y"]),
+                    footprints[1],
+                    fill=False,
+                    ec="#40a0ff",
+                    lw=0.6,
+                )
+            )
     ax.plot(run["X_x"], run["X_y"], "k-", lw=1.5, label="X (admittance output)")
     ax.plot(run["Xd_x"], run["Xd_y"], ":", color="#56b4e9", lw=2, label="Xd (planner)")
     hit = run[(run["collision_table"] + run["collision_robot"] + run["collision_human"]) > 0]
@@ -143,10 +161,23 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
         starts = np.concatenate(([0], edges))
         ends = np.concatenate((edges, [len(words) - 1]))
         for a, b in zip(starts, ends, strict=True):
-            ax.barh(row, t[b] - t[a], left=t[a], color=_COLORS.get(words[a], "#eeeeee"), edgecolor="none")
+            ax.barh(
+                row,
+                t[b] - t[a],
+                left=t[a],
+                color=_COLORS.get(words[a], "#eeeeee"),
+                edgecolor="none",
+            )
     ax.set_yticks([0, 1], ["intention (truth)", "robot primitive"])
     handles = [plt.Rectangle((0, 0), 1, 1, color=_COLORS[p.value]) for p in Primitive]
-    ax.legend(handles, [p.value for p in Primitive], ncol=5, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.35))
+    ax.legend(
+        handles,
+        [p.value for p in Primitive],
+        ncol=5,
+        fontsize=7,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.35),
+    )
     ax.set_xlabel("t (s)")
     _mark_switches(ax, frame)
     ax.set_title("Primitive timeline")

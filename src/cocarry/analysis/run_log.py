@@ -54,6 +54,17 @@ class RunRecorder:
             codes[i] = code
         self.rows += 1
 
+    def row(self, index: int) -> tuple[np.ndarray, tuple[str, ...]]:
+        """Row ``index`` (negative from the end): a copy of its numbers and its texts."""
+        i = index if index >= 0 else self.rows + index
+        if not 0 <= i < self.rows:
+            raise IndexError(f"row {index} of {self.rows}")
+        texts = []
+        for k, vocab in enumerate(self._vocab):
+            code = int(self._codes[i, k])
+            texts.append(next(w for w, c in vocab.items() if c == code))
+        return self._values[i].copy(), tuple(texts)
+
     def last(self, name: str) -> float:
         return float(self._values[self.rows - 1, self.numeric.index(name)])
 

@@ -75,6 +75,11 @@ class CarryController:
         self.law.reset(pose)
 
     @property
+    def desired(self) -> DesiredTrajectory:
+        """The last Xd sample; a planner taking over starts from it (bumpless switching)."""
+        return self._desired
+
+    @property
     def role(self) -> Role:
         return self.roles.role
 

@@ -133,7 +133,7 @@ class DyadSession(LiveSession):
             raise CocarryError("in partner mode the robot follows: switch to pilot mode to lead")
         controller = self.sim.controller
         role = Role.LEADER if robot_leads else Role.FOLLOWER
-        controller.roles.set_role(role, self.time_s, controller._desired)
+        controller.roles.set_role(role, self.time_s, controller.desired)
 
     #: The simulator's controller toggles the role on the leadership key itself.
     handles_leadership_key = True
@@ -207,15 +207,7 @@ class DyadSession(LiveSession):
         return float(self._row[_NUMERIC_INDEX[name]])
 
     def _last_row(self) -> tuple[np.ndarray, tuple[str, ...]]:
-        # The recorder has no public accessor of its last row yet (see docs/web.md).
-        rec = self.sim.recorder
-        i = rec.rows - 1
-        values = rec._values[i].copy()
-        texts = []
-        for k, vocab in enumerate(rec._vocab):
-            code = int(rec._codes[i, k])
-            texts.append(next((w for w, c in vocab.items() if c == code), "none"))
-        return values, tuple(texts)
+        return self.sim.recorder.row(-1)
 
 
 def _finite(value: float) -> float:

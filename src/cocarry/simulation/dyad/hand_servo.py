@@ -21,6 +21,7 @@ class HandServo:
         self._filter = CriticallyDampedFilter(bandwidth, period_s, channels=4)
         self._filter.reset(np.asarray(initial_pose, dtype=float))
         self.acceleration = np.zeros(4)
+        self._period_s = period_s
 
     @property
     def pose(self) -> Vector:
@@ -31,6 +32,9 @@ class HandServo:
         return self._filter.rate
 
     def step(self, command: Vector) -> Vector:
+        previous_rate = self._filter.rate
         self._filter.step(command)
-        self.acceleration = self._filter.acceleration(command)
+        # The mean acceleration over the period (the impulse the hands deliver per period);
+        # the end-of-period sample would be biased against the motion by a staircase command.
+        self.acceleration = (self._filter.rate - previous_rate) / self._period_s
         return self._filter.output

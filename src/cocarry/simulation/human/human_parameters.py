@@ -32,12 +32,26 @@ class HumanParameters(Parameters):
     follower_damping_yaw: float = param(
         3.0, "N.m.s/rad", "following wrist damping", ge=0.0, le=500.0
     )
+    follower_drag: float = param(
+        15.0,
+        "N.s/m",
+        "a following partner's resistance to being led, relative to the ground",
+        ge=0.0,
+        le=500.0,
+    )
     anticipation_s: float = param(
         0.3,
         "s",
         "how far ahead a following partner extrapolates the perceived velocity",
         ge=0.0,
         le=2.0,
+    )
+    perception_smoothing_s: float = param(
+        0.25,
+        "s",
+        "time constant with which a following partner smooths the perceived motion",
+        gt=0.0,
+        le=5.0,
     )
     reaction_delay_s: float = param(0.12, "s", "perception-to-action delay", ge=0.0, le=1.0)
     role_switch_delay_s: float = param(

@@ -60,6 +60,10 @@ class ImpedanceHuman(PartnerModel):
         self._height = math.nan
         self._last_wrench = np.zeros(4)
         self._desired = np.zeros(4)
+        # A following partner smooths what it perceives before extrapolating it.
+        self._smoothing = -math.expm1(-period_s / params.perception_smoothing_s)
+        self._velocity_estimate = np.zeros(4)
+        self._trend_estimate = np.zeros(4)
 
     @property
     def leading(self) -> bool:
@@ -80,6 +84,8 @@ class ImpedanceHuman(PartnerModel):
             if lead != self._leading:
                 self._leading = lead
                 self._follow_target = grasp.pose.copy()
+                self._velocity_estimate = grasp.velocity.copy()
+                self._trend_estimate = np.zeros(4)
 
     def _intended_grasp(self, time_s: float) -> tuple[Vector, Vector, Vector]:
         """Intended pose, velocity and acceleration of the partner's grasp point."""
@@ -116,15 +122,20 @@ class ImpedanceHuman(PartnerModel):
             k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
             feedforward = share * target_acc
         else:
-            # Anticipate: extrapolate the velocity perceived a delay ago by the perceived trend.
-            next_vel = self._perceived[1][1] if len(self._perceived) > 1 else vel_seen
-            trend = (next_vel - vel_seen) / self.period_s
-            target_vel = vel_seen + p.anticipation_s * trend
+            # Anticipate: extrapolate the perceived velocity by its (smoothed) trend.
+            previous = self._velocity_estimate.copy()
+            self._velocity_estimate += self._smoothing * (vel_seen - self._velocity_estimate)
+            trend = (self._velocity_estimate - previous) / self.period_s
+            self._trend_estimate += self._smoothing * (trend - self._trend_estimate)
+            target_vel = self._velocity_estimate + p.anticipation_s * self._trend_estimate
             self._follow_target = self._follow_target + target_vel * self.period_s
             target = self._follow_target
             k_xy, b_xy = p.follower_stiffness_xy, p.follower_damping_xy
             k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
-            feedforward = np.zeros(4)
+            # Being led, a person also resists a little, relative to the ground.
+            feedforward = np.array(
+                [-p.follower_drag * vel_seen[0], -p.follower_drag * vel_seen[1], 0.0, 0.0]
+            )
         self._desired = target
         fx = (
             k_xy * (target[0] - pose_seen[0])

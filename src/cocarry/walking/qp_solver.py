@@ -175,7 +175,7 @@ class QuadprogSolver(QPSolver):
         C = np.vstack([-A[has_up], A[has_lo]]).T
         b = np.concatenate([-upper[has_up], lower[has_lo]])
         try:
-            out = self._quadprog.solve_qp(H, -g, C, b, 0)
+            out = self._quadprog.solve_qp(np.array(H), -g, np.ascontiguousarray(C), b, 0)
         except ValueError as exc:  # quadprog reports infeasibility by raising
             return _checked(np.full(n, np.nan), False, str(exc), 0, n)
         return _checked(out[0], True, "optimal", int(out[3][0]), n)

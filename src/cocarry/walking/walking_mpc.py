@@ -84,6 +84,16 @@ class WalkingMPC:
         # Herdt 2010, Sec. III (cost): a/2 |V - Vref|^2 + b/2 |jerk|^2 + c/2 |Z - Zcentre|^2,
         # the same for x and y.
         self._Qjj = a * self.Pvu.T @ self.Pvu + b * np.eye(N) + c * self.Pzu.T @ self.Pzu
+        # Not in Herdt 2010: am/2 |(c_N - c_0) / (N T) - mean(Vref)|^2. The horizon spans a
+        # stride, so this term lets the CoM sway within a stride while its mean velocity
+        # tracks the reference; without it, lateral walking stalls well below the reference
+        # because every sway costs as much as a lag.
+        span = N * params.sampling_period_s
+        self._mean_row = self.Ppu[-1] / span
+        self._mean_state = (self.Pps[-1] - np.array([1.0, 0.0, 0.0])) / span
+        am = params.mean_velocity_weight
+        self._Qjj = self._Qjj + am * np.outer(self._mean_row, self._mean_row)
+        self._Gm = am * self._mean_row
         self._Gv = a * self.Pvu.T
         self._Gz = c * self.Pzu.T
         # Capture point of the last instant, xi = c + c_d / omega (Englsberger's DCM).
@@ -149,9 +159,16 @@ class WalkingMPC:
         ex = self.Pzs @ com_x - preview.centre_offset[:, 0]
         ey = self.Pzs @ com_y - preview.centre_offset[:, 1]
         g = np.empty(n)
-        g[:N] = self._Gv @ (self.Pvs @ com_x - reference_velocity_world[:, 0]) + self._Gz @ ex
+        mean_ref = reference_velocity_world.mean(axis=0)
+        g[:N] = (
+            self._Gv @ (self.Pvs @ com_x - reference_velocity_world[:, 0])
+            + self._Gz @ ex
+            + self._Gm * (self._mean_state @ com_x - mean_ref[0])
+        )
         g[N : 2 * N] = (
-            self._Gv @ (self.Pvs @ com_y - reference_velocity_world[:, 1]) + self._Gz @ ey
+            self._Gv @ (self.Pvs @ com_y - reference_velocity_world[:, 1])
+            + self._Gz @ ey
+            + self._Gm * (self._mean_state @ com_y - mean_ref[1])
         )
         cV = -p.zmp_centring_weight * V.T
         g[2 * N : 2 * N + m] = cV @ ex

@@ -30,6 +30,12 @@ class WalkingParameters(Parameters):
     gravity_m_s2: float = param(9.81, "m/s^2", "gravity acceleration", gt=0)
     # Cost weights.
     velocity_weight: float = param(1.0, "-", "weight of the CoM velocity tracking error", ge=0)
+    mean_velocity_weight: float = param(
+        10.0,
+        "-",
+        "weight of the error of the mean CoM velocity over the horizon (one stride)",
+        ge=0,
+    )
     jerk_weight: float = param(1e-5, "-", "weight of the CoM jerk", gt=0)
     zmp_centring_weight: float = param(
         1e-6, "-", "weight of the ZMP distance to the centre of its support polygon", gt=0

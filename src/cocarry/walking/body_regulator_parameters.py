@@ -14,18 +14,18 @@ class BodyFollowsHandsParameters(Parameters):
     hands_offset_m: float = param(
         0.35, "m", "distance of the hands in front of the CoM, along the body x axis", ge=0
     )
-    gain_x: float = param(1.5, "1/s", "proportional gain, frontal axis", ge=0)
+    gain_x: float = param(2.0, "1/s", "proportional gain, frontal axis", ge=0)
     gain_y: float = param(1.5, "1/s", "proportional gain, lateral axis", ge=0)
-    gain_yaw: float = param(1.5, "1/s", "proportional gain, yaw", ge=0)
+    gain_yaw: float = param(2.0, "1/s", "proportional gain, yaw", ge=0)
     dead_zone_x_m: float = param(0.02, "m", "dead-zone of the frontal error", ge=0)
     dead_zone_y_m: float = param(
         0.05, "m", "dead-zone of the lateral error (covers the walking sway)", ge=0
     )
     dead_zone_yaw_rad: float = param(0.03, "rad", "dead-zone of the yaw error", ge=0)
     lateral_integral_gain: float = param(
-        0.5, "1/s^2", "integral gain on the lateral error, applied once per walk cycle", ge=0
+        0.1, "1/s^2", "integral gain on the lateral error, applied once per walk cycle", ge=0
     )
     walk_cycle_s: float = param(1.6, "s", "walk cycle over which the integral is taken", gt=0)
     lateral_integral_limit_m_s: float = param(
-        0.1, "m/s", "bound of the lateral integral term (anti wind-up)", ge=0
+        0.05, "m/s", "bound of the lateral integral term (anti wind-up)", ge=0
     )

@@ -80,8 +80,9 @@ def test_closed_loop_body_follows_hands_straight_then_turn() -> None:
     err = np.array(errors)
     steady = err[err[:, 0] > 6.0]  # after the start transient
     # Stated bounds (docs/walking.md): frontal, the dead-zone plus the proportional lag
-    # v / K at 0.3 m/s plus 4 cm; lateral, the dead-zone plus 12 cm (the lag of a pure
-    # proportional law cuts the corner during the turn; measured 0.18 m); yaw, 0.25 rad during the turn.
+    # v / K at 0.3 m/s plus 4 cm; lateral, the dead-zone plus 15 cm (the lag of a pure
+    # proportional law cuts the corner during the turn; measured 0.18 m); yaw, 0.25 rad
+    # during the turn.
     assert np.abs(steady[:, 1]).max() < REG.dead_zone_x_m + 0.3 / REG.gain_x + 0.04
     assert np.abs(steady[:, 2]).max() < REG.dead_zone_y_m + 0.15
     assert np.abs(steady[:, 3]).max() < 0.25

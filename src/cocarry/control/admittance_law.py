@@ -58,6 +58,10 @@ class AdmittanceLaw:
         self._gain_per_step = phi / self._b
         self.mass = np.zeros(4)
         self.state = AdmittanceState()
+        self.last_drive = np.zeros(4)
+        self._inverse_k = np.where(self._k > 0.0, 1.0 / np.where(self._k > 0.0, self._k, 1.0), 0.0)
+        self._no_k = (self._k <= 0.0).astype(float)
+        self._inverse_b = 1.0 / self._b
 
     def set_mass(self, mass: Vector) -> None:
         """Set the predicted inertia M per axis used in (4)."""
@@ -80,8 +84,7 @@ class AdmittanceLaw:
 
     def equilibrium(self, drive: Vector, xd: Vector) -> Vector:
         """X0 of (4) from the drive; equal to Xd on axes where K = 0."""
-        safe_k = np.where(self._k > 0.0, self._k, 1.0)
-        return np.where(self._k > 0.0, drive / safe_k, xd)
+        return drive * self._inverse_k + xd * self._no_k
 
     def force(self, drive: Vector) -> Vector:
         """The force (3) the law prescribes at the current state: F = -B dX + K (X0 - X)."""
@@ -101,9 +104,10 @@ class AdmittanceLaw:
         Raises:
             SensorFault: ``force_measured`` is not finite; the caller decides the fallback.
         """
-        if not np.all(np.isfinite(force_measured)):
+        if not np.isfinite(force_measured).all():
             raise SensorFault(f"non-finite force measurement {force_measured!r}")
         drive = self.drive(xd, dxd, ddxd)
+        self.last_drive = drive
         s = self.state
         # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
         s.position = (

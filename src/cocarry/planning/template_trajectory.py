@@ -12,7 +12,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cocarry.planning.desired_trajectory import DesiredTrajectory
-from cocarry.planning.frame_change import local_to_world_acceleration, local_to_world_velocity
 from cocarry.planning.velocity_filter import CriticallyDampedFilter
 
 Vector = NDArray[np.float64]
@@ -55,15 +54,28 @@ class TemplateTrajectory:
         """Advance one period with template V held; return the new Xd sample."""
         self.template = np.asarray(template, dtype=float)
         previous = self.sample
-        yaw0 = float(previous.position[3])
-        v_local = self.filter.step(self.template)
-        # Heading first (trapezoid), then the position with the velocity rotated at mid-heading.
-        yaw1 = yaw0 + 0.5 * (previous.velocity[3] + v_local[2]) * self.period_s
-        velocity = local_to_world_velocity(v_local, yaw1)
-        position = previous.position + 0.5 * (previous.velocity + velocity) * self.period_s
-        position[3] = yaw1
-        acceleration = local_to_world_acceleration(
-            v_local, self.filter.acceleration(self.template), yaw1
+        dt = self.period_s
+        f = self.filter
+        v_local = f.step(self.template)
+        vf, vl, w = float(v_local[0]), float(v_local[1]), float(v_local[2])
+        af, al, aw = (float(a) for a in f.acceleration(self.template))
+        # Heading first (trapezoid), then the position with the velocity rotated at the new
+        # heading; scalar code, as this runs at control rate on three numbers.
+        px, py, pz, yaw0 = previous.position.tolist()
+        pvx, pvy, _, pw = previous.velocity.tolist()
+        yaw1 = yaw0 + 0.5 * (pw + w) * dt
+        c, s = math.cos(yaw1), math.sin(yaw1)
+        vx, vy = c * vf - s * vl, s * vf + c * vl
+        position = np.array([px + 0.5 * (pvx + vx) * dt, py + 0.5 * (pvy + vy) * dt, pz, yaw1])
+        velocity = np.array([vx, vy, 0.0, w])
+        # d/dt (R v) = R dv + w R(pi/2) v, as in local_to_world_acceleration.
+        acceleration = np.array(
+            [
+                c * af - s * al + w * (-s * vf - c * vl),
+                s * af + c * al + w * (c * vf - s * vl),
+                0.0,
+                aw,
+            ]
         )
         self.sample = DesiredTrajectory(position, velocity, acceleration)
         return self.sample

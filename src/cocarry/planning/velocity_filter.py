@@ -60,6 +60,8 @@ class CriticallyDampedFilter:
         decay = math.exp(-wt)
         # (11) in state space, e = y - u, de/dt = dy:  exp(A T) for the double pole -w0.
         self._phi = decay * np.array([[1.0 + wt, period_s], [-omega * omega * period_s, 1.0 - wt]])
+        self._p00, self._p01 = float(self._phi[0, 0]), float(self._phi[0, 1])
+        self._p10, self._p11 = float(self._phi[1, 0]), float(self._phi[1, 1])
         self.output = np.zeros(channels)
         self.rate = np.zeros(channels)
 
@@ -74,9 +76,8 @@ class CriticallyDampedFilter:
 
     def step(self, command: Vector) -> Vector:
         """Advance one period with ``command`` held; return the new output y."""
-        (p00, p01), (p10, p11) = self._phi
         error = self.output - command
         rate = self.rate
-        self.output = command + p00 * error + p01 * rate
-        self.rate = p10 * error + p11 * rate
+        self.output = command + self._p00 * error + self._p01 * rate
+        self.rate = self._p10 * error + self._p11 * rate
         return self.output

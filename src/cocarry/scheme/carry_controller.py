@@ -85,7 +85,7 @@ class CarryController:
 
     def _guard(self, force: Vector, time_s: float) -> Vector:
         """Replace a non-finite measurement by the last finite one; log fault start and end."""
-        finite = bool(np.all(np.isfinite(force)))
+        finite = bool(np.isfinite(force).all())
         if finite != (not self._fault):
             self._fault = not finite
             if self._fault:
@@ -144,7 +144,11 @@ class CarryController:
         self, force: Vector, primitive: Primitive | None, template: Vector, planner: str
     ) -> ControllerOutput:
         d = self._desired
-        drive = self.law.drive(d.position, d.velocity, d.acceleration)
+        drive = (
+            self.law.last_drive
+            if self.running
+            else self.law.drive(d.position, d.velocity, d.acceleration)
+        )
         return ControllerOutput(
             position=self.law.state.position,
             velocity=self.law.state.velocity,

@@ -133,11 +133,14 @@ class DyadSimulator:
         self.true_wrench = self.table.robot_wrench(pose, acc, vel, self.partner_wrench)
         self.sensor.push(self.true_wrench)
 
-        yaw = float(pose[3])
-        u = np.array([math.cos(yaw), math.sin(yaw)])
-        center = pose[:2] + self._table_half[0] * u
-        robot_body = pose[:2] - self.scenario.robot.footprint_offset_m * u
-        human_body = grasp_pose[:2] + self.scenario.human.footprint_offset_m * u
+        px, py, _, yaw = pose.tolist()
+        ux, uy = math.cos(yaw), math.sin(yaw)
+        h = self._table_half[0]
+        center = np.array([px + h * ux, py + h * uy])
+        back = self.scenario.robot.footprint_offset_m
+        robot_body = np.array([px - back * ux, py - back * uy])
+        ahead = self.scenario.human.footprint_offset_m
+        human_body = np.array([grasp_pose[0] + ahead * ux, grasp_pose[1] + ahead * uy])
         hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
         hit_robot = self.world.circle_hits(robot_body, self.scenario.robot.footprint_radius_m)
         hit_human = self.partner is not None and self.world.circle_hits(
@@ -148,8 +151,8 @@ class DyadSimulator:
             self.collisions += 1
             what = [
                 n
-                for n, h in (("table", hit_table), ("robot", hit_robot), ("partner", hit_human))
-                if h
+                for n, hit in (("table", hit_table), ("robot", hit_robot), ("partner", hit_human))
+                if hit
             ]
             log.warning("t=%.3f s: collision of the %s with a wall", t, " and ".join(what))
         self._colliding = colliding
@@ -160,10 +163,14 @@ class DyadSimulator:
 
         x_yaw = float(out.position[3])
         cf, sf = math.cos(x_yaw), math.sin(x_yaw)
-        v_frontal = cf * out.velocity[0] + sf * out.velocity[1]
-        vd_frontal = cf * out.desired.velocity[0] + sf * out.desired.velocity[1]
-        f_frontal = cf * out.force_used[0] + sf * out.force_used[1]
-        fh_frontal = cf * self.partner_wrench[0] + sf * self.partner_wrench[1]
+        v = out.velocity
+        dv = out.desired.velocity
+        fu = out.force_used
+        fh = self.partner_wrench
+        v_frontal = cf * float(v[0]) + sf * float(v[1])
+        vd_frontal = cf * float(dv[0]) + sf * float(dv[1])
+        f_frontal = cf * float(fu[0]) + sf * float(fu[1])
+        fh_frontal = cf * float(fh[0]) + sf * float(fh[1])
         d = out.desired
         values = np.concatenate(
             (

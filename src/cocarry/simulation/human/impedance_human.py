@@ -109,7 +109,8 @@ class ImpedanceHuman(PartnerModel):
         p = self.params
         if math.isnan(self._height):
             self._height = float(grasp.pose[2])
-        self._perceived.append((grasp.pose.copy(), grasp.velocity.copy()))
+        # Plain lists: this runs at control rate on a handful of numbers.
+        self._perceived.append((grasp.pose.tolist(), grasp.velocity.tolist()))
         pose_seen, vel_seen = self._perceived[0]
         self._update_role(time_s, robot_role, grasp)
         grip = min(max((time_s - p.grasp_time_s) / p.grasp_ramp_s, 0.0), 1.0)
@@ -118,25 +119,26 @@ class ImpedanceHuman(PartnerModel):
             return self._last_wrench
         share = p.load_share * self.mass
         if self._leading:
-            target, target_vel, target_acc = self._intended_grasp(time_s)
+            target_a, target_vel_a, target_acc = self._intended_grasp(time_s)
+            target, target_vel = target_a.tolist(), target_vel_a.tolist()
             k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
-            feedforward = share * target_acc
+            feedforward = (share * target_acc[0], share * target_acc[1])
         else:
             # Anticipate: extrapolate the perceived velocity by its (smoothed) trend.
             previous = self._velocity_estimate.copy()
-            self._velocity_estimate += self._smoothing * (vel_seen - self._velocity_estimate)
+            self._velocity_estimate += self._smoothing * (
+                np.asarray(vel_seen) - self._velocity_estimate
+            )
             trend = (self._velocity_estimate - previous) / self.period_s
             self._trend_estimate += self._smoothing * (trend - self._trend_estimate)
-            target_vel = self._velocity_estimate + p.anticipation_s * self._trend_estimate
-            self._follow_target = self._follow_target + target_vel * self.period_s
-            target = self._follow_target
+            target_vel_a = self._velocity_estimate + p.anticipation_s * self._trend_estimate
+            self._follow_target = self._follow_target + target_vel_a * self.period_s
+            target, target_vel = self._follow_target.tolist(), target_vel_a.tolist()
             k_xy, b_xy = p.follower_stiffness_xy, p.follower_damping_xy
             k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
             # Being led, a person also resists a little, relative to the ground.
-            feedforward = np.array(
-                [-p.follower_drag * vel_seen[0], -p.follower_drag * vel_seen[1], 0.0, 0.0]
-            )
-        self._desired = target
+            feedforward = (-p.follower_drag * vel_seen[0], -p.follower_drag * vel_seen[1])
+        self._desired = np.array(target)
         fx = (
             k_xy * (target[0] - pose_seen[0])
             + b_xy * (target_vel[0] - vel_seen[0])
@@ -158,8 +160,8 @@ class ImpedanceHuman(PartnerModel):
             + p.stiffness_z * (self._height - grasp.pose[2])
             - p.damping_z * grasp.velocity[2]
         )
-        noise = p.force_noise_std_n * self.rng.standard_normal(3)
-        wrench = grip * np.array([fx + noise[0], fy + noise[1], fz + noise[2], tau])
+        nx, ny, nz = (p.force_noise_std_n * self.rng.standard_normal(3)).tolist()
+        wrench = np.array([grip * (fx + nx), grip * (fy + ny), grip * (fz + nz), grip * tau])
         self._last_wrench = wrench
         return wrench
 

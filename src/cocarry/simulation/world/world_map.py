@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
-from cocarry.simulation.world.collision import BoxSet, rectangle_corners
+from cocarry.simulation.world.collision import BoxSet
 from cocarry.simulation.world.door import Door
 from cocarry.simulation.world.goal_region import GoalRegion
 from cocarry.simulation.world.wall import Wall
@@ -37,5 +38,14 @@ class WorldMap:
         return bool(self.boxes.overlaps_circle(center, radius).any())
 
     def rectangle_in_goal(self, center: Array, half_extents: Array, angle: float) -> bool:
-        corners = rectangle_corners(center, half_extents, angle)
-        return bool(np.all(corners >= self._goal_min) and np.all(corners <= self._goal_max))
+        # The rectangle's axis-aligned extent, from its half extents projected on x and y.
+        c, s = abs(math.cos(angle)), abs(math.sin(angle))
+        hx = c * half_extents[0] + s * half_extents[1]
+        hy = s * half_extents[0] + c * half_extents[1]
+        lo, hi = self._goal_min, self._goal_max
+        return bool(
+            center[0] - hx >= lo[0]
+            and center[0] + hx <= hi[0]
+            and center[1] - hy >= lo[1]
+            and center[1] + hy <= hi[1]
+        )

@@ -3,9 +3,12 @@
 Folder map: ``humanoid_model`` loads ``models/`` by name; ``wrist_wrench`` is the sensing of
 the F of the admittance law (3); ``table_grasp`` the firm grasp; ``partner_hands`` the human
 partner's impedance; ``whole_body_ik`` the task-priority IK; ``humanoid_host`` the 1 kHz / 200 Hz
-loop that wires them.
+loop that wires them; ``com_stabilizer`` the CoM target corrections; ``scene_decor`` the
+scenario's walls and the partner's body; ``mujoco_simulator`` a scenario run (the ``"mujoco"``
+backend, registered by ``mujoco_backend``); ``run_renderer`` the offscreen MP4 and poster.
 """
 
+from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
 from cocarry.simulation.mujoco.errors import GraspError, MujocoModelError
 from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, table_editor, transform
 from cocarry.simulation.mujoco.humanoid_model import (
@@ -16,24 +19,33 @@ from cocarry.simulation.mujoco.humanoid_model import (
     warning_counts,
 )
 from cocarry.simulation.mujoco.mujoco_parameters import (
+    BalanceParameters,
     HumanoidHostParameters,
+    MujocoSimulatorParameters,
     PartnerImpedanceParameters,
     TableParameters,
     WholeBodyIkParameters,
+    talos_walking_parameters,
 )
+from cocarry.simulation.mujoco.mujoco_simulator import LOOP_COMPONENTS, MujocoSimulator
 from cocarry.simulation.mujoco.partner_hands import PartnerHands
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
 from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
 
 __all__ = [
+    "LOOP_COMPONENTS",
     "MODEL_FILES",
+    "BalanceParameters",
+    "ComStabilizer",
     "GraspError",
     "HandsWrench",
     "HumanoidHost",
     "HumanoidHostParameters",
     "HumanoidModel",
     "MujocoModelError",
+    "MujocoSimulator",
+    "MujocoSimulatorParameters",
     "PartnerHands",
     "PartnerImpedanceParameters",
     "TableGrasp",
@@ -45,6 +57,7 @@ __all__ = [
     "model_path",
     "models_dir",
     "table_editor",
+    "talos_walking_parameters",
     "transform",
     "warning_counts",
 ]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -35,6 +36,18 @@ def table_editor(table: TableParameters):
     return edit
 
 
+def stiffen_servos(spec: mujoco.MjSpec, scale: float) -> None:
+    """Multiply kp and kv of the legs' and torso's position servos by ``scale``."""
+    if scale == 1.0:
+        return
+    for actuator in spec.actuators:
+        if actuator.name.startswith(("leg_", "torso_")):
+            # position actuator: force = kp * ctrl - kp * q - kv * qdot
+            actuator.gainprm[0] *= scale
+            actuator.biasprm[1] *= scale
+            actuator.biasprm[2] *= scale
+
+
 def transform(position_world: np.ndarray, yaw_rad: float) -> np.ndarray:
     """4x4 homogeneous transform of a level frame at ``position_world`` turned by ``yaw_rad``."""
     c, s = np.cos(yaw_rad), np.sin(yaw_rad)
@@ -47,16 +60,21 @@ def transform(position_world: np.ndarray, yaw_rad: float) -> np.ndarray:
 class HumanoidHost:
     """TALOS carrying the table with the partner's hands, in MuJoCo.
 
-    Each :meth:`step` is one control tick: read the wrist sensors (:attr:`last_wrench`, the F
-    of the admittance law), solve the whole-body IK towards the current targets, set the
-    position actuators, then run ``substeps`` physics steps with the partner's impedance
-    applied before each. The targets are X, the hands' middle, as ``(x, y, z, yaw)`` (the
-    admittance controller's output), the CoM and the two soles (the pattern generator's).
+    Each :meth:`step` is one control tick: solve the whole-body IK towards the current
+    targets, set the position actuators, run ``substeps`` physics steps with the partner's
+    wrench applied before each, then read the wrist sensors (:attr:`last_wrench`, the F of
+    the admittance law for the next tick). The targets are X, the hands' middle, as
+    ``(x, y, z, yaw)`` (the admittance controller's output), the CoM and the two soles (the
+    pattern generator's).
 
     Args:
         parameters: Rates, table, partner, IK.
         rng: Source of the sensor noise (only used if ``wrench_noise_std_n > 0``).
         keyframe: Scene keyframe to start from (``"carry"``: arms forward, table held).
+        hands_middle_start_world: ``(x, y, yaw)`` [m, m, rad] where X starts: the whole robot
+            is moved on the floor so that its hands' middle is there (the keyframe's X if
+            omitted).
+        scene_edit: Optional further ``MjSpec`` edit of the scene (walls, visuals).
     """
 
     def __init__(
@@ -64,11 +82,22 @@ class HumanoidHost:
         parameters: HumanoidHostParameters | None = None,
         rng: np.random.Generator | None = None,
         keyframe: str = "carry",
+        hands_middle_start_world: tuple[float, float, float] | None = None,
+        scene_edit: Callable[[mujoco.MjSpec], None] | None = None,
     ) -> None:
         self.parameters = parameters or HumanoidHostParameters()
         p = self.parameters
         self._rng = rng if rng is not None else np.random.default_rng(0)
-        self.scene = HumanoidModel.load("scene", edit=table_editor(p.table))
+        self._start = hands_middle_start_world
+        edit_table = table_editor(p.table)
+
+        def edit(spec: mujoco.MjSpec) -> None:
+            edit_table(spec)
+            stiffen_servos(spec, p.leg_servo_stiffness_scale)
+            if scene_edit is not None:
+                scene_edit(spec)
+
+        self.scene = HumanoidModel.load("scene", edit=edit)
         self.scene.model.opt.timestep = p.physics_timestep_s
         self.robot = HumanoidModel.load("talos")
         self.model = self.scene.model
@@ -97,6 +126,8 @@ class HumanoidHost:
         model, data = self.model, self.data
         mujoco.mj_resetDataKeyframe(model, data, self.scene.keyframe_id(self._keyframe))
         mujoco.mj_forward(model, data)
+        if self._start is not None:
+            self._move_robot_on_floor(self._start)
         self.grasp.place_table_at_hands(data)
         self.grasp.attach(data)
         self.partner.hold_current(data)
@@ -114,6 +145,22 @@ class HumanoidHost:
         self.ticks = 0
         self.last_wrench = self.wrench_estimator.estimate(data)
         self._warnings_seen = {}
+
+    def _move_robot_on_floor(self, hands_middle_world: tuple[float, float, float]) -> None:
+        # a rigid motion of the floating base about z: X goes to (x, y), turned by yaw
+        x, y, yaw = (float(v) for v in hands_middle_world)
+        data = self.data
+        x_now = self.wrench_estimator.hands_middle_world(data)
+        root = self.scene.free_joint_qpos("root_joint")
+        base = data.qpos[root].copy()
+        c, s = np.cos(yaw), np.sin(yaw)
+        dx, dy = base[0] - x_now[0], base[1] - x_now[1]
+        base[0], base[1] = x + c * dx - s * dy, y + s * dx + c * dy
+        turned = np.zeros(4)
+        mujoco.mju_mulQuat(turned, np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)]), base[3:])
+        base[3:] = turned
+        data.qpos[root] = base
+        mujoco.mj_forward(self.model, data)
 
     def robot_qpos(self) -> np.ndarray:
         """The simulated robot's qpos, in the robot model's layout."""
@@ -177,14 +224,12 @@ class HumanoidHost:
         """One control tick; returns its telemetry under stable names."""
         p = self.parameters
         t0 = time.perf_counter()
-        self.last_wrench = self.sense()
-        t1 = time.perf_counter()
         try:
             self.data.ctrl[:] = self.ik.solve(self.targets, p.control_period_s)
         except SolverFailure:
             # safe behaviour: keep the previous joint targets
             self._warn("ik", "whole-body IK failed; joint targets held")
-        t2 = time.perf_counter()
+        t1 = time.perf_counter()
         partner_s = 0.0
         for _ in range(p.substeps):
             ta = time.perf_counter()
@@ -192,11 +237,13 @@ class HumanoidHost:
             tb = time.perf_counter()
             mujoco.mj_step(self.model, self.data)
             partner_s += tb - ta
+        t2 = time.perf_counter()
+        self.last_wrench = self.sense()
         t3 = time.perf_counter()
-        self.timings_s["sensing"] += t1 - t0
-        self.timings_s["ik"] += t2 - t1
+        self.timings_s["ik"] += t1 - t0
         self.timings_s["partner"] += partner_s
-        self.timings_s["physics"] += t3 - t2 - partner_s
+        self.timings_s["physics"] += t2 - t1 - partner_s
+        self.timings_s["sensing"] += t3 - t2
         self.ticks += 1
         self._check_warnings()
         return self.telemetry()

@@ -165,10 +165,11 @@ class HumanoidModel:
         mine: list[int] = []
         theirs: list[int] = []
         for name in names:
+            # int(): numpy integers do not hash like the mjtJoint enum members
             width = {
-                mujoco.mjtJoint.mjJNT_FREE: 7,
-                mujoco.mjtJoint.mjJNT_BALL: 4,
-            }.get(self.model.jnt_type[self.joint_id(name)], 1)
+                int(mujoco.mjtJoint.mjJNT_FREE): 7,
+                int(mujoco.mjtJoint.mjJNT_BALL): 4,
+            }.get(int(self.model.jnt_type[self.joint_id(name)]), 1)
             a = self.joint_qpos_address(name)
             b = other.joint_qpos_address(name)
             mine.extend(range(a, a + width))

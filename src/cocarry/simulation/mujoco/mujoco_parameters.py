@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 from cocarry.errors import InvalidParameter
 from cocarry.parameters import Parameters, param
+from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
+from cocarry.walking.walking_parameters import WalkingParameters
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,15 @@ class HumanoidHostParameters(Parameters):
         PartnerImpedanceParameters(), "-", "Partner's hands"
     )
     ik: WholeBodyIkParameters = param(WholeBodyIkParameters(), "-", "Whole-body IK")
+    leg_servo_stiffness_scale: float = param(
+        10.0,
+        "-",
+        "Factor on the legs' and torso's servo gains (kp, kv) of the model: a position-"
+        "controlled humanoid's joint servos are stiff; the model's gains reach the effort "
+        "limit at 0.05 rad of error, too soft for open-loop walking",
+        ge=1.0,
+        le=50.0,
+    )
 
     def validate(self) -> None:
         ratio = self.control_period_s / self.physics_timestep_s
@@ -96,3 +107,79 @@ class HumanoidHostParameters(Parameters):
     def substeps(self) -> int:
         """Physics steps per control tick."""
         return round(self.control_period_s / self.physics_timestep_s)
+
+
+@dataclass(frozen=True)
+class BalanceParameters(Parameters):
+    """The CoM target of the IK: the pattern generator's CoM, corrected for the carried load.
+
+    The pattern generator plans for the robot alone; the hands' wrench and the small servo
+    errors move the real ZMP. Two corrections: a static one, moving the CoM so that the
+    moment of the hands' wrench about the planned ZMP is balanced by gravity, and a
+    divergent component of motion (DCM) feedback on the measured CoM.
+    """
+
+    dcm_feedback_gain: float = param(
+        0.0,
+        "-",
+        "CoM target shift per metre of DCM error (measured minus planned); off: with 0.5 the "
+        "standing robot rocks (measured)",
+        ge=0.0,
+        le=5.0,
+    )
+    load_compensation: bool = param(
+        False,
+        "-",
+        "Move the CoM against the moment of the hands' vertical load; off: the step of the "
+        "CoM target at start-up made the robot fall backward (measured)",
+    )
+    load_filter_cutoff_hz: float = param(
+        0.5, "Hz", "First-order low-pass on the load compensation", gt=0.0, le=50.0
+    )
+    max_com_offset_m: float = param(
+        0.06, "m", "Bound of the total horizontal CoM correction", gt=0.0, le=0.2
+    )
+
+
+def talos_walking_parameters() -> WalkingParameters:
+    """The walking pattern generator's constants for TALOS (feet of ``models/talos``).
+
+    The CoM height is set at run time from the carry keyframe.
+    """
+    return WalkingParameters(
+        foot_length_m=0.21,
+        foot_width_m=0.13,
+        feet_spacing_m=0.17,
+        step_lateral_min_m=0.16,
+        max_forward_velocity_m_s=0.4,
+        max_backward_velocity_m_s=0.3,
+    )
+
+
+@dataclass(frozen=True)
+class MujocoSimulatorParameters(Parameters):
+    """The MuJoCo backend of a scenario run: host, walking, balance and failure checks."""
+
+    host: HumanoidHostParameters = param(
+        # the tilt hold keeps the table level while the robot holds it alone (start-up)
+        HumanoidHostParameters(
+            partner=PartnerImpedanceParameters(stiffness_tilt=1500.0, damping_tilt=60.0)
+        ),
+        "-",
+        "The humanoid host (the table's size and mass come from the scenario)",
+    )
+    walking: WalkingParameters = param(
+        talos_walking_parameters(), "-", "Walking pattern generator (CoM height set at run time)"
+    )
+    regulator: BodyFollowsHandsParameters = param(
+        BodyFollowsHandsParameters(),
+        "-",
+        "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
+    )
+    balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
+    fall_pelvis_height_m: float = param(
+        0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0
+    )
+    drop_table_tilt_rad: float = param(
+        0.35, "rad", "The table is dropped when it tilts more than this", gt=0.0, le=1.5
+    )

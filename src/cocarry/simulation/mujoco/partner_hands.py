@@ -29,7 +29,8 @@ class PartnerHands:
       ``tau_z = K_yaw (yaw_target - yaw) + B_yaw (yaw_rate_target - omega_z)`` and a tilt
       spring-damper holding the table level;
     * force: :meth:`apply_force` imposes the wrench directly (the impedance is bypassed
-      until the next :meth:`set_target`).
+      until the next :meth:`set_target`); the tilt spring-damper still holds the table
+      level (roll and pitch only, so the planar wrench is the one imposed).
 
     The wrench goes to ``xfrc_applied`` of the table (moved to its centre of mass). A mocap
     body ``partner_hands`` (visual only) follows the table end.
@@ -62,6 +63,14 @@ class PartnerHands:
         """Position [m] and yaw [rad] of the table's partner end, world frame."""
         rotation = data.site_xmat[self._end].reshape(3, 3)
         return data.site_xpos[self._end].copy(), float(np.arctan2(rotation[1, 0], rotation[0, 0]))
+
+    def end_velocity(self, data: mujoco.MjData) -> tuple[np.ndarray, float]:
+        """Linear velocity [m/s] and yaw rate [rad/s] of the table's partner end, world frame."""
+        velocity6 = np.zeros(6)
+        mujoco.mj_objectVelocity(
+            self._model, data, mujoco.mjtObj.mjOBJ_SITE, self._end, velocity6, 0
+        )
+        return velocity6[3:].copy(), float(velocity6[2])
 
     def hold_current(self, data: mujoco.MjData) -> None:
         """Target the current pose of the table end, at rest."""
@@ -103,23 +112,25 @@ class PartnerHands:
 
     def wrench(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """The partner's wrench (force [N], torque [N.m]) on the table at its end, world frame."""
-        if self._direct is not None:
-            return self._direct
         p = self.parameters
-        position, yaw = self.end_pose(data)
         mujoco.mj_objectVelocity(
             self._model, data, mujoco.mjtObj.mjOBJ_SITE, self._end, self._velocity6, 0
         )
         omega_world = self._velocity6[:3]
         velocity_world = self._velocity6[3:]
+        z_table = data.site_xmat[self._end].reshape(3, 3)[:, 2]
+        omega_tilt = omega_world - omega_world[2] * E_Z
+        # the partner's hands keep the table level (the robot's wrists cannot hold its pitch)
+        tilt = p.stiffness_tilt * cross3(z_table, E_Z) - p.damping_tilt * omega_tilt
+        if self._direct is not None:
+            return self._direct[0], self._direct[1] + tilt
+        position, yaw = self.end_pose(data)
         force = (
             self._stiffness * (self._position_target_world - position)
             + self._damping * (self._velocity_target_world - velocity_world)
             + p.weight_share * self._weight_n * E_Z
         )
-        z_table = data.site_xmat[self._end].reshape(3, 3)[:, 2]
-        omega_tilt = omega_world - omega_world[2] * E_Z
-        torque = p.stiffness_tilt * cross3(z_table, E_Z) - p.damping_tilt * omega_tilt
+        torque = tilt.copy()
         torque[2] = p.stiffness_yaw * wrap_angle(self._yaw_target - yaw) + p.damping_yaw * (
             self._yaw_rate_target - omega_world[2]
         )

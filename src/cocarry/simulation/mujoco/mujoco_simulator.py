@@ -1,0 +1,411 @@
+"""A scenario run on the MuJoCo humanoid: the same controller, planners and partner model.
+
+Each control tick, as in the dyad simulator: the wrist sensing gives F; the controller (the
+same object every host uses) returns X; X drives the hands through the whole-body IK; the
+body-follows-hands regulator and the walking pattern generator move the CoM and the feet;
+the partner's model applies its wrench at its end of the table; physics runs; walls are
+checked on footprints; a log row in the one schema is written.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import mujoco
+import numpy as np
+import pandas as pd
+
+from cocarry.analysis.run_log import RunRecorder
+from cocarry.control.axes import STANDARD_GRAVITY
+from cocarry.devices.input_device import InputDevice
+from cocarry.devices.joystick_state import RELEASED, JoystickState
+from cocarry.planning.primitive import Primitive
+from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
+from cocarry.scenario.scenario import Scenario
+from cocarry.scheme.role import Role
+from cocarry.simulation.dyad.force_sensor import ForceSensor
+from cocarry.simulation.human.impedance_human import ImpedanceHuman
+from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
+from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, transform
+from cocarry.simulation.mujoco.mujoco_parameters import (
+    MujocoSimulatorParameters,
+    TableParameters,
+)
+from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_editor
+from cocarry.simulation.world.goal_region import GoalRegion
+from cocarry.simulation.world.world_map import WorldMap
+from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
+from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
+from cocarry.walking.walking_state import WalkingState
+
+log = logging.getLogger(__name__)
+
+#: Wall-time components of a tick, in the order of the loop.
+LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
+
+
+class MujocoSimulator:
+    """Runs one scenario with one seed on TALOS in MuJoCo.
+
+    The table is carried at the hands' height of the ``carry`` keyframe: the scenario's
+    ``table.height_m`` is replaced by it (``carry_scenario``), so X's z in the log is the
+    physical one. The table's length, width and mass are the scenario's.
+
+    Args:
+        scenario: The validated scenario.
+        seed: Seed of every random stream of the run (sensor noise, partner noise).
+        follower: Overrides the scenario's follower planner (proactive, passive, oracle).
+        leader_device: Overrides the scenario's leader input device.
+        partner: Overrides the partner model (default: ImpedanceHuman on the scenario script).
+        parameters: Host, walking and balance parameters of this backend.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        seed: int | None = None,
+        follower: str | None = None,
+        leader_device: InputDevice | None = None,
+        partner: PartnerModel | None = None,
+        parameters: MujocoSimulatorParameters | None = None,
+    ) -> None:
+        self.parameters = p = parameters or MujocoSimulatorParameters()
+        self.scenario = scenario
+        self.seed = scenario.seed if seed is None else seed
+        self.follower = follower or scenario.planner.follower
+        self.period_s = scenario.control.period_s
+        rng = np.random.default_rng(self.seed)
+        sensor_rng, human_rng = rng.spawn(2)
+
+        table = scenario.table
+        host_parameters = dataclasses.replace(
+            p.host,
+            control_period_s=self.period_s,
+            table=TableParameters(
+                length_m=table.length_m,
+                width_m=table.width_m,
+                thickness_m=p.host.table.thickness_m,
+                mass_kg=table.mass_kg,
+            ),
+        )
+        x0, y0, yaw0 = scenario.robot.initial_pose
+        self.host = HumanoidHost(
+            host_parameters,
+            hands_middle_start_world=(x0, y0, yaw0),
+            scene_edit=scenario_scene_editor(scenario.walls, partner_body=scenario.has_partner),
+        )
+        host = self.host
+        self._partner_body = (
+            int(host.model.body_mocapid[host.scene.body_id(PARTNER_BODY)])
+            if scenario.has_partner
+            else None
+        )
+        x_start = host.hands_middle_target
+        carry_height = float(x_start[2])
+        self.carry_scenario = dataclasses.replace(
+            scenario, table=dataclasses.replace(table, height_m=carry_height)
+        )
+        self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
+        self.controller = build_controller(self.carry_scenario, self.intention, self.follower)
+        self.leader_device = leader_device or build_leader_device(scenario)
+        m = table.mass_kg
+        self.sensor = ForceSensor(
+            np.array(scenario.robot.force_noise_std),
+            scenario.robot.force_latency_s,
+            scenario.robot.force_cutoff_hz,
+            self.period_s,
+            sensor_rng,
+            initial=np.array([0.0, 0.0, m * STANDARD_GRAVITY, 0.0]),
+        )
+        self.partner: PartnerModel | None
+        if partner is not None:
+            self.partner = partner
+        elif scenario.has_partner and self.intention is not None:
+            self.partner = ImpedanceHuman(
+                scenario.human, self.intention, table.length_m, m, self.period_s, human_rng
+            )
+        else:
+            self.partner = None
+
+        # walking: the pattern generator starts where the robot stands
+        com = host.ik.current_targets().com_world.copy()
+        self._com_height_m = float(com[2])
+        walking = dataclasses.replace(p.walking, com_height_m=self._com_height_m)
+        self.walking = WalkingPatternGenerator(
+            walking, self.period_s, (float(com[0]), float(com[1]), yaw0)
+        )
+        c, s = math.cos(yaw0), math.sin(yaw0)
+        hands_offset = c * (x_start[0] - com[0]) + s * (x_start[1] - com[1])
+        self.regulator = BodyFollowsHandsRegulator(
+            dataclasses.replace(p.regulator, hands_offset_m=float(hands_offset))
+        )
+        self.walking_state: WalkingState = self.walking.state()
+        robot_mass = float(np.sum(host.robot.model.body_mass))
+        self.stabilizer = ComStabilizer(p.balance, robot_mass, self._com_height_m, self.period_s)
+        self._pelvis = host.scene.body_id("base_link")
+        self._table = host.scene.body_id("table")
+
+        self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
+        self.has_goal = scenario.goal is not None
+        steps = math.ceil(scenario.duration_s / self.period_s) + 1
+        self.recorder = RunRecorder(steps)
+        self.step_index = 0
+        self.goal_time_s: float | None = None
+        self.done = False
+        self.failure: str | None = None
+        self.partner_wrench = np.zeros(4)
+        self.true_wrench = np.zeros(4)
+        self.joystick: JoystickState = RELEASED
+        self.collisions = 0
+        self._colliding = False
+        self._damping_xy = scenario.control.gains.damping_xy
+        self._table_half = np.array([0.5 * table.length_m, 0.5 * table.width_m])
+        self.timings_s = dict.fromkeys(LOOP_COMPONENTS, 0.0)
+        self.telemetry: dict[str, float] = {}
+
+    @property
+    def time_s(self) -> float:
+        return self.step_index * self.period_s
+
+    # --- measurements --------------------------------------------------------------------
+
+    def hands_pose(self) -> np.ndarray:
+        """The actual X (x, y, z, yaw): the hands' middle and the table's yaw."""
+        host = self.host
+        x_world = host.wrench_estimator.hands_middle_world(host.data)
+        _, yaw = host.partner.end_pose(host.data)
+        return np.array([*x_world, yaw])
+
+    def grasp_state(self) -> GraspState:
+        """Pose (x, y, z, yaw) and velocity of the partner's end of the table."""
+        data = self.host.data
+        position, yaw = self.host.partner.end_pose(data)
+        velocity, yaw_rate = self.host.partner.end_velocity(data)
+        return GraspState(np.array([*position, yaw]), np.array([*velocity, yaw_rate]))
+
+    def observation(self) -> dict[str, float]:
+        """Named signals of the scene, for closed-loop operators and live displays."""
+        pose = self.hands_pose()
+        velocity, yaw_rate = self.host.partner.end_velocity(self.host.data)
+        return {
+            "x": float(pose[0]),
+            "y": float(pose[1]),
+            "yaw_deg": math.degrees(pose[3]),
+            "speed": math.hypot(velocity[0], velocity[1]),
+            "yaw_rate_deg": math.degrees(yaw_rate),
+        }
+
+    # --- loop ----------------------------------------------------------------------------
+
+    def _walk(self, hands_target: np.ndarray) -> None:
+        host = self.host
+        data = host.data
+        reference = self.regulator.step(
+            (float(hands_target[0]), float(hands_target[1]), float(hands_target[3])),
+            self.walking_state,
+        )
+        state = self.walking.step(reference)
+        self.walking_state = state
+        mujoco.mj_subtreeVel(host.model, data)
+        # the measured (low-passed) wrench, at the measured X
+        force = np.array([*self.sensor.value[:3]])
+        wrench = host.last_wrench
+        position_x = wrench.position_x_world if wrench is not None else np.asarray(hands_target[:3])
+        com_xy = self.stabilizer.step(
+            state.com_position,
+            state.com_velocity,
+            data.subtree_com[self._pelvis],
+            data.subtree_linvel[self._pelvis],
+            force,
+            position_x,
+        )
+        host.set_com_target(np.array([com_xy[0], com_xy[1], self._com_height_m]))
+        left, right = state.left_foot_pose, state.right_foot_pose
+        host.set_sole_targets(
+            transform(left[:3], float(left[3])), transform(right[:3], float(right[3]))
+        )
+
+    def step(self) -> None:
+        """Advance one control tick and record it."""
+        t = self.time_s
+        host = self.host
+        clock = time.perf_counter()
+        marks: dict[str, float] = {}
+
+        def lap(name: str) -> None:
+            nonlocal clock
+            now = time.perf_counter()
+            marks[name] = marks.get(name, 0.0) + now - clock
+            clock = now
+
+        force = self.sensor.read()
+        if self.leader_device is not None:
+            self.joystick = self.leader_device.read(t, self.observation())
+        out = self.controller.step(t, force, self.joystick)
+        host.set_hands_middle_target(out.position)
+        lap("controller")
+        self._walk(out.position)
+        lap("walking")
+        grasp = self.grasp_state()
+        if self.partner is not None:
+            self.partner_wrench = self.partner.step(t, grasp, out.role)
+        host.partner.apply_force(
+            self.partner_wrench[:3], np.array([0.0, 0.0, self.partner_wrench[3]])
+        )
+        lap("partner_model")
+        before = dict(host.timings_s)
+        self.telemetry = host.step()
+        for name in ("ik", "physics", "sensing"):
+            marks[name] = host.timings_s[name] - before[name]
+        marks["partner_model"] += host.timings_s["partner"] - before["partner"]
+        clock = time.perf_counter()
+        assert host.last_wrench is not None  # set by every host step
+        self.true_wrench = host.last_wrench.planar()
+        self.sensor.push(self.true_wrench)
+
+        pose = self.hands_pose()
+        grasp = self.grasp_state()
+        data = host.data
+        yaw = float(pose[3])
+        u = np.array([math.cos(yaw), math.sin(yaw)])
+        center = data.xpos[self._table][:2].copy()
+        robot_body = data.xpos[self._pelvis][:2].copy()
+        human_body = grasp.pose[:2] + self.scenario.human.footprint_offset_m * u
+        if self._partner_body is not None:
+            data.mocap_pos[self._partner_body] = [*human_body, 0.0]
+            data.mocap_quat[self._partner_body] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
+        hit_robot = self.world.circle_hits(robot_body, self.scenario.robot.footprint_radius_m)
+        hit_human = self.partner is not None and self.world.circle_hits(
+            human_body, self.scenario.human.footprint_radius_m
+        )
+        colliding = hit_table or hit_robot or hit_human
+        if colliding and not self._colliding:
+            self.collisions += 1
+            what = [
+                n
+                for n, h in (("table", hit_table), ("robot", hit_robot), ("partner", hit_human))
+                if h
+            ]
+            log.warning("t=%.3f s: collision of the %s with a wall", t, " and ".join(what))
+        self._colliding = colliding
+        in_goal = self.has_goal and self.world.rectangle_in_goal(center, self._table_half, yaw)
+        if in_goal and self.goal_time_s is None:
+            self.goal_time_s = t
+            log.info("t=%.3f s: goal reached", t)
+        self._check_failure(t)
+
+        x_yaw = float(out.position[3])
+        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
+        v_frontal = cf * out.velocity[0] + sf * out.velocity[1]
+        vd_frontal = cf * out.desired.velocity[0] + sf * out.desired.velocity[1]
+        f_frontal = cf * out.force_used[0] + sf * out.force_used[1]
+        fh_frontal = cf * self.partner_wrench[0] + sf * self.partner_wrench[1]
+        d = out.desired
+        values = np.concatenate(
+            (
+                (t,),
+                out.position,
+                out.velocity,
+                d.position,
+                d.velocity,
+                d.acceleration,
+                out.equilibrium,
+                out.force_used,
+                self.true_wrench,
+                self.partner_wrench,
+                pose,
+                grasp.pose[:2],
+                grasp.velocity[:2],
+                robot_body,
+                human_body if self.partner is not None else (math.nan, math.nan),
+                out.template,
+                (
+                    v_frontal,
+                    vd_frontal,
+                    f_frontal,
+                    -self._damping_xy * v_frontal,
+                    fh_frontal,
+                    float(hit_table),
+                    float(hit_robot),
+                    float(hit_human),
+                    float(in_goal),
+                    float(out.sensor_fault),
+                    float(out.running),
+                    self.controller.mass_estimate_kg,
+                ),
+            )
+        )
+        self.recorder.append(values, self._texts(t, out.primitive, out.planner, out.role))
+        self.step_index += 1
+        if (
+            self.goal_time_s is not None
+            and t - self.goal_time_s >= self.scenario.settle_after_goal_s
+        ):
+            self.done = True
+        if self.time_s > self.scenario.duration_s + 1e-9:
+            self.done = True
+        lap("other")
+        for name, value in marks.items():
+            self.timings_s[name] += value
+
+    def _check_failure(self, t: float) -> None:
+        p = self.parameters
+        data = self.host.data
+        if data.xpos[self._pelvis][2] < p.fall_pelvis_height_m:
+            self._fail(t, f"the robot fell (pelvis below {p.fall_pelvis_height_m} m)")
+            return
+        z_table = data.xmat[self._table].reshape(3, 3)[:, 2]
+        tilt = math.acos(min(1.0, max(-1.0, float(z_table[2]))))
+        if tilt > p.drop_table_tilt_rad:
+            self._fail(t, f"the table was dropped (tilt {tilt:.2f} rad)")
+
+    def _fail(self, t: float, reason: str) -> None:
+        # safe behaviour: the run stops; the log ends at the failure
+        self.failure = reason
+        self.done = True
+        log.error("t=%.3f s: %s; run stopped", t, reason)
+
+    def _texts(
+        self, t: float, primitive: Primitive | None, planner: str, role: Role
+    ) -> tuple[str, ...]:
+        if role == Role.LEADER:
+            leader = self.controller.roles.planner
+            intention = str(getattr(leader, "command", "none"))
+        elif self.partner is not None and self.partner.leading:
+            label = self.partner.intention_label(t)
+            intention = str(label) if label is not None else "none"
+        else:
+            intention = "none"
+        if self.partner is None:
+            human_role = "none"
+        else:
+            human_role = "leader" if self.partner.leading else "follower"
+        return (str(primitive) if primitive else "none", planner, str(role), intention, human_role)
+
+    def frame(self) -> pd.DataFrame:
+        """The run's log so far, in the log schema."""
+        return self.recorder.frame()
+
+    def run(self, progress: Callable[[float], Any] | None = None) -> None:
+        """Step until the scenario ends (or the robot falls); ``progress`` gets the fraction."""
+        total = self.scenario.duration_s
+        next_report = 0.0
+        while not self.done:
+            self.step()
+            if progress is not None and self.time_s >= next_report:
+                progress(min(self.time_s / total, 1.0))
+                next_report += total / 50.0
+        if progress is not None:
+            progress(1.0)
+
+    def real_time_factor(self) -> float:
+        """Simulated time over the wall time of the whole loop so far."""
+        spent = sum(self.timings_s.values())
+        return self.time_s / spent if spent > 0 else float("inf")

@@ -1,0 +1,96 @@
+"""The scenario run on the MuJoCo humanoid: standing with the table, log schema, determinism."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
+from cocarry.scenario import load_scenario
+from cocarry.simulation.backends import make_simulator
+from cocarry.simulation.mujoco.humanoid_model import warning_counts
+from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator
+
+
+def short(name: str, duration_s: float, startup_s: float | None = None):
+    scenario = load_scenario(name)
+    scenario = dataclasses.replace(scenario, duration_s=duration_s)
+    if startup_s is not None:
+        control = dataclasses.replace(scenario.control, startup_s=startup_s)
+        scenario = dataclasses.replace(scenario, control=control)
+    return scenario
+
+
+def test_backend_is_registered() -> None:
+    sim = make_simulator("mujoco", short("straight_walk", 0.1))
+    assert isinstance(sim, MujocoSimulator)
+    for name in ("scenario", "seed", "follower", "collisions", "goal_time_s"):
+        assert hasattr(sim, name)
+
+
+# slow: about 10 s of wall time
+def test_standing_with_the_table_5_s_is_stable() -> None:
+    # the scenario path with the start-up hold over the whole run: the partner grasps at
+    # 1.2 s, the robot estimates the mass and holds X still (the admittance law engaged is
+    # not stable on this backend yet: see docs/mujoco.md)
+    sim = MujocoSimulator(short("straight_walk", 5.0, startup_s=6.0))
+    sim.run()
+    frame = sim.frame()
+    assert sim.failure is None
+    assert warning_counts(sim.host.data) == {}
+    assert frame["t"].iloc[-1] == pytest.approx(5.0, abs=0.01)
+    pelvis = sim.host.data.xpos[sim.host.scene.body_id("base_link")][2]
+    assert pelvis > 0.9
+    hands = frame[["hands_x", "hands_y", "hands_z"]].to_numpy()
+    assert np.ptp(hands, axis=0).max() < 0.05
+    # the mass estimated from the wrist sensing, the robot holding alone until 1.2 s
+    assert frame["mass_estimate"].iloc[-1] == pytest.approx(10.0, rel=0.1) or np.isnan(
+        frame["mass_estimate"].iloc[-1]
+    )
+    late = frame[frame["t"] > 3.0]
+    table_weight = 10.0 * 9.80665
+    assert (late["Ftrue_z"] + late["Fh_z"]).mean() == pytest.approx(table_weight, rel=0.05)
+
+
+def test_log_has_the_dyad_schema_and_same_seed_same_log() -> None:
+    scenario = short("straight_walk", 0.5)
+    a = MujocoSimulator(scenario, seed=3)
+    a.run()
+    b = MujocoSimulator(scenario, seed=3)
+    b.run()
+    fa, fb = a.frame(), b.frame()
+    assert list(fa.columns) == [*NUMERIC_NAMES, *TEXT_NAMES]
+    pd.testing.assert_frame_equal(fa, fb)
+
+
+# slow: about 10 s of wall time
+@pytest.mark.xfail(
+    strict=True,
+    reason="the engaged admittance law oscillates with the simulated arms and walking "
+    "(docs/mujoco.md, 'What does not work yet')",
+)
+def test_short_walk_with_the_table_succeeds() -> None:
+    sim = MujocoSimulator(short("straight_walk", 8.0))
+    sim.run()
+    frame = sim.frame()
+    assert sim.failure is None
+    assert frame["hands_x"].iloc[-1] > 0.8
+
+
+@pytest.mark.skipif(
+    os.environ.get("MUJOCO_GL") not in ("egl", "osmesa"),
+    reason="offscreen rendering needs MUJOCO_GL=egl or osmesa (and libegl1 or libosmesa6)",
+)
+def test_render_a_few_frames(tmp_path) -> None:
+    from cocarry.simulation.mujoco.run_renderer import render_run
+
+    sim = MujocoSimulator(short("two_doors", 1.0))
+    rendered = render_run(sim, tmp_path, fps=10, width=320, height=180, max_frames=3)
+    assert rendered.frames == 3
+    assert rendered.poster_path.stat().st_size > 1000
+    assert rendered.video_path is not None
+    assert rendered.video_path.stat().st_size > 0

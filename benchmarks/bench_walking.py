@@ -1,0 +1,156 @@
+"""Benchmark of the walking MPC: build and solve time per 0.1 s sample, and a solver comparison.
+
+Run: ``uv run python benchmarks/bench_walking.py`` (``--quick`` for a short run).
+
+The generator walks through seeded random reference sequences (velocity steps, turns, starts
+and stops, values beyond the limits) at 200 Hz. For every MPC sample it records the time to
+build the QP (support preview, footstep orientation QP, matrices) and to solve it. Then the
+recorded QPs are solved again by each backend, warm-started like in the generator where the
+backend allows it, and compared with DAQP's solution.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from cocarry.walking import WalkingParameters, WalkingPatternGenerator, make_qp_solver
+from cocarry.walking.walking_mpc import WalkingQP
+
+CONTROL_PERIOD_S = 0.005
+
+
+def _references(rng: np.random.Generator, duration_s: float) -> list[tuple[float, float, float]]:
+    refs: list[tuple[float, float, float]] = []
+    while len(refs) * CONTROL_PERIOD_S < duration_s:
+        hold = rng.uniform(0.5, 3.0)
+        ref = (
+            float(rng.choice([0.0, rng.uniform(-0.4, 0.6)])),
+            float(rng.choice([0.0, rng.uniform(-0.2, 0.2)])),
+            float(rng.choice([0.0, rng.uniform(-0.6, 0.6)])),
+        )
+        refs.extend([ref] * round(hold / CONTROL_PERIOD_S))
+    return refs
+
+
+@dataclass
+class Recorded:
+    """One MPC sample: its QP, the warm start used, DAQP's solution and the timings."""
+
+    qp: WalkingQP
+    warm: np.ndarray | None
+    x: np.ndarray
+    preview_s: float
+    build_s: float
+    solve_s: float
+
+
+def _record(seeds: list[int], duration_s: float) -> tuple[list[Recorded], int]:
+    records: list[Recorded] = []
+    failures = 0
+    for seed in seeds:
+        gen = WalkingPatternGenerator(WalkingParameters(), CONTROL_PERIOD_S)
+        mpc = gen.mpc
+        solve = mpc.solve
+        sample_start = [0.0]
+        original_sample = gen._sample
+
+        def timed_sample(reference, _orig=original_sample, _start=sample_start):  # type: ignore[no-untyped-def]
+            _start[0] = time.perf_counter()
+            _orig(reference)
+
+        def recording_solve(  # type: ignore[no-untyped-def]
+            com_x, com_y, preview, vref, _solve=solve, _mpc=mpc, _start=sample_start
+        ):
+            t_preview = time.perf_counter() - _start[0]
+            warm = _mpc._warm_start(preview)
+            solution = _solve(com_x, com_y, preview, vref)
+            qp = _mpc.build(com_x, com_y, preview, vref)
+            N, m = _mpc.N, qp.n_footsteps
+            x = np.concatenate([solution.jerk[:, 0], solution.jerk[:, 1], np.zeros(2 * m)])
+            if m:
+                for var, j in enumerate(preview.variable_landings):
+                    x[2 * N + var], x[2 * N + m + var] = solution.landing_xy[j]
+            records.append(
+                Recorded(qp, warm, x, t_preview, solution.build_time_s, solution.solve_time_s)
+            )
+            return solution
+
+        gen._sample = timed_sample  # type: ignore[method-assign]
+        mpc.solve = recording_solve  # type: ignore[method-assign]
+        for ref in _references(np.random.default_rng(seed), duration_s):
+            gen.step(ref)
+        failures += gen.failures
+    return records, failures
+
+
+def _stats(values_s: list[float]) -> str:
+    us = np.asarray(values_s) * 1e6
+    return (
+        f"median {np.median(us):7.1f} us   p99 {np.percentile(us, 99):7.1f} us   "
+        f"max {us.max():7.1f} us"
+    )
+
+
+def _compare(records: list[Recorded]) -> list[tuple[str, list[float], int, float]]:
+    out = []
+    for name, warm in (("daqp", True), ("daqp", False), ("proxsuite", True), ("quadprog", False)):
+        try:
+            solver = make_qp_solver(name, 1000)
+        except ImportError:
+            continue
+        times, fails, worst = [], 0, 0.0
+        for rec in records:
+            qp = rec.qp
+            t0 = time.perf_counter()
+            result = solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, rec.warm if warm else None)
+            times.append(time.perf_counter() - t0)
+            if not result.success:
+                fails += 1
+                continue
+            worst = max(worst, float(np.abs(result.x[: 2 * 16] - rec.x[: 2 * 16]).max()))
+        label = f"{name} ({'warm' if warm else 'cold'} start)"
+        out.append((label, times, fails, worst))
+    return out
+
+
+def main(argv: list[str] | None = None) -> dict[str, float]:
+    """Run the benchmark, print the figures, and return them (in seconds)."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="one short sequence")
+    args = parser.parse_args(argv)
+    seeds, duration = ([0], 20.0) if args.quick else ([0, 1, 2, 3, 4], 60.0)
+    records, failures = _record(seeds, duration)
+    # Timings of the first samples include warm-up (imports, caches): drop the first ten.
+    body = records[10:]
+    total = [r.preview_s + r.build_s + r.solve_s for r in body]
+    mpc_build = [r.build_s for r in body]
+    mpc_solve = [r.solve_s for r in body]
+    mpc_total = [b + s for b, s in zip(mpc_build, mpc_solve, strict=True)]
+    print(f"walking MPC benchmark: {len(body)} samples, {failures} failed solves")
+    print("  per 0.1 s sample, from Python (QP: 2N + 2m variables, N = 16):")
+    print(f"  MPC build + solve        {_stats(mpc_total)}")
+    print(f"    MPC build (matrices)   {_stats(mpc_build)}")
+    print(f"    MPC solve (DAQP)       {_stats(mpc_solve)}")
+    print(f"  timing, preview, yaw QP  {_stats([r.preview_s for r in body])}")
+    print(f"  whole sample             {_stats(total)}")
+    print("  solver comparison on the recorded QPs (solve only):")
+    figures = {
+        "mpc_total_median_s": float(np.median(mpc_total)),
+        "mpc_total_p99_s": float(np.percentile(mpc_total, 99)),
+        "mpc_total_max_s": float(np.max(mpc_total)),
+        "sample_median_s": float(np.median(total)),
+    }
+    for label, times, fails, worst in _compare(body):
+        print(f"    {label:26s} {_stats(times)}   failed {fails}   max |jerk - daqp| {worst:.1e}")
+        figures[f"{label.split()[0]}_{'warm' if 'warm' in label else 'cold'}_median_s"] = float(
+            np.median(times)
+        )
+    return figures
+
+
+if __name__ == "__main__":
+    main()

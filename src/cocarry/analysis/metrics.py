@@ -119,8 +119,13 @@ def summarize(frame: pd.DataFrame, period_s: float) -> dict[str, Any]:
     run = frame[frame["running"] > 0]
     role = run["role"].astype(str)
     collisions = collision_events(frame)
-    in_goal = frame.index[frame["in_goal"] > 0]
-    completion = float(frame.loc[in_goal[0], "t"]) if len(in_goal) else None
+    # The goal counts if the table is in it at the end; completion is its last entry.
+    in_goal = frame["in_goal"].to_numpy() > 0
+    completion = None
+    if len(in_goal) and in_goal[-1]:
+        outside = np.flatnonzero(~in_goal)
+        first = outside[-1] + 1 if len(outside) else 0
+        completion = float(frame["t"].iloc[first])
     follower_rows = run[role == "follower"]
     headline_rows = follower_rows if len(follower_rows) else run
     phases = {

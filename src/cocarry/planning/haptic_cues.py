@@ -43,7 +43,10 @@ class CueReading:
 
 
 def read_cues(
-    velocity_local: Vector, force_local: Vector, params: FollowerParameters
+    velocity_local: Vector,
+    force_local: Vector,
+    params: FollowerParameters,
+    template: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> CueReading:
     """Evaluate the cues.
 
@@ -51,6 +54,8 @@ def read_cues(
         velocity_local: dX as (frontal, lateral, angular) in the robot's frame.
         force_local: The measured robot force F as (frontal, lateral, torque) in that frame.
         params: Thresholds.
+        template: The current V; a component also rests when the partner holds the object
+            below ``rest_fraction`` of it (the robot's own plan keeps dX up otherwise).
     """
     strength: dict[Cue, float] = {}
     direction = []
@@ -59,7 +64,8 @@ def read_cues(
         f_ratio = abs(force_local[i]) / params.motion_force[i]
         ratio = max(v_ratio, f_ratio)
         strength[_MOTION[i]] = ratio if ratio >= 1.0 else 0.0
-        strength[_REST[i]] = 1.0 if abs(velocity_local[i]) < params.rest_velocity[i] else 0.0
+        rest = max(params.rest_velocity[i], params.rest_fraction * abs(template[i]))
+        strength[_REST[i]] = 1.0 if abs(velocity_local[i]) < rest else 0.0
         # The robot's force opposes the partner's push, so a force cue points against F.
         if v_ratio >= f_ratio:
             direction.append(1.0 if velocity_local[i] >= 0.0 else -1.0)

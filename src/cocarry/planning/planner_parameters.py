@@ -13,7 +13,7 @@ class TemplateParameters(Parameters):
     """The smoothing of V (11) and the default templates set on a transition (III.C)."""
 
     rise_time_s: float = param(
-        1.0, "s", "10-90 % rise time of the filter (11) on a step of V", gt=0.01, le=20.0
+        0.6, "s", "10-90 % rise time of the filter (11) on a step of V", gt=0.01, le=20.0
     )
     walk_speed: float = param(
         0.3, "m/s", "default |frontal| V of Walk and Walk/Turn", gt=0.0, le=1.5
@@ -52,7 +52,7 @@ class FollowerParameters(Parameters):
     """
 
     motion_velocity: tuple[float, float, float] = param(
-        (0.08, 0.10, 0.10), "m/s, m/s, rad/s", "velocity that starts a motion", gt=0.0, length=3
+        (0.08, 0.06, 0.15), "m/s, m/s, rad/s", "velocity that starts a motion", gt=0.0, length=3
     )
     rest_velocity: tuple[float, float, float] = param(
         (0.04, 0.04, 0.04),
@@ -60,6 +60,13 @@ class FollowerParameters(Parameters):
         "velocity below which a motion ends",
         gt=0.0,
         length=3,
+    )
+    rest_fraction: float = param(
+        0.4,
+        "-",
+        "a motion also ends when the partner slows the object below this fraction of V",
+        ge=0.0,
+        lt=1.0,
     )
     motion_force: tuple[float, float, float] = param(
         (30.0, 30.0, 20.0), "N, N, N.m", "force that starts a motion", gt=0.0, length=3

@@ -89,7 +89,7 @@ class ProactiveFollower(TemplatePlanner):
         yaw = float(observation.position[3])
         v_local = world_to_local_velocity(observation.velocity, yaw)
         f_local = world_to_local_velocity(observation.force, yaw)
-        reading = read_cues(v_local, f_local, self.params)
+        reading = read_cues(v_local, f_local, self.params, self.template)
         self.last_cues = reading
         t = observation.time_s
         current = self.fsm.current

@@ -159,7 +159,10 @@ class DyadSimulator:
         in_goal = self.has_goal and self.world.rectangle_in_goal(center, self._table_half, yaw)
         if in_goal and self.goal_time_s is None:
             self.goal_time_s = t
-            log.info("t=%.3f s: goal reached", t)
+            log.info("t=%.3f s: table in the goal region", t)
+        elif not in_goal and self.goal_time_s is not None:
+            self.goal_time_s = None  # it left again: the last entry is what counts
+            log.info("t=%.3f s: table left the goal region", t)
 
         x_yaw = float(out.position[3])
         cf, sf = math.cos(x_yaw), math.sin(x_yaw)
@@ -211,10 +214,17 @@ class DyadSimulator:
         if (
             self.goal_time_s is not None
             and t - self.goal_time_s >= self.scenario.settle_after_goal_s
+            and self._leaders_finished(t)
         ):
             self.done = True
         if self.time_s > self.scenario.duration_s + 1e-9:
             self.done = True
+
+    def _leaders_finished(self, t: float) -> bool:
+        """Whether the scripted leaders (partner intention, operator) have nothing left to do."""
+        if self.intention is not None and t < self.intention.duration_s:
+            return False
+        return bool(getattr(self.leader_device, "finished", True))
 
     def _texts(
         self, t: float, primitive: Primitive | None, planner: str, role: Role

@@ -21,7 +21,9 @@ class HumanParameters(Parameters):
     stiffness_yaw: float = param(
         15.0, "N.m/rad", "leading wrist stiffness about z", ge=0.0, le=500.0
     )
-    damping_yaw: float = param(6.0, "N.m.s/rad", "leading wrist damping about z", ge=0.0, le=500.0)
+    damping_yaw: float = param(
+        15.0, "N.m.s/rad", "leading two-hand grip damping about z", ge=0.0, le=500.0
+    )
     stiffness_z: float = param(400.0, "N/m", "vertical arm stiffness", ge=0.0, le=1e4)
     damping_z: float = param(80.0, "N.s/m", "vertical arm damping", ge=0.0, le=1e4)
     follower_stiffness_xy: float = param(20.0, "N/m", "following arm stiffness", ge=0.0, le=5e3)
@@ -58,7 +60,7 @@ class HumanParameters(Parameters):
         0.5, "s", "time to notice that the robot took or gave up the lead", ge=0.0, le=5.0
     )
     force_limit_n: float = param(80.0, "N", "largest horizontal force", gt=0.0, le=1000.0)
-    torque_limit_nm: float = param(15.0, "N.m", "largest torque about z", gt=0.0, le=200.0)
+    torque_limit_nm: float = param(25.0, "N.m", "largest torque about z", gt=0.0, le=200.0)
     force_noise_std_n: float = param(
         1.0, "N", "white noise on each force component", ge=0.0, le=50.0
     )

@@ -95,3 +95,35 @@ def test_invalid_host_parameter_raises(key: str, value: float) -> None:
 def test_invalid_table_parameter_names_the_key() -> None:
     with pytest.raises(InvalidParameter, match=r"table\.mass_kg"):
         HumanoidHostParameters.from_dict({"table": {"mass_kg": -1.0}}, source="s.toml")
+
+
+def _sine_response(parameters: HumanoidHostParameters, frequency_hz: float) -> complex:
+    """F_x over X_x at ``frequency_hz`` for a scripted sine on the X command, partner passive."""
+    host = HumanoidHost(parameters)
+    x0 = host.hands_middle_target.copy()
+    weight = parameters.table.mass_kg * 9.80665
+    host.partner.apply_force(np.array([0.0, 0.0, 0.5 * weight]))
+    host.run(0.5)
+    period = parameters.control_period_s
+    ticks = round(3.0 / frequency_hz / period)
+    rows = []
+    for i in range(ticks):
+        command = x0.copy()
+        command[0] += 0.02 * np.sin(2.0 * np.pi * frequency_hz * i * period)
+        host.set_hands_middle_target(command)
+        row = host.step()
+        rows.append(((i + 1) * period, row["x_x_m"] - x0[0], row["f_x_n"]))
+    t, x, f = np.array(rows[ticks // 3 :]).T
+    phasor = np.exp(-2j * np.pi * frequency_hz * t)
+    return complex(np.mean(f * phasor) / np.mean(x * phasor))
+
+
+@pytest.mark.parametrize("frequency_hz", [0.5, 2.0])
+def test_sensed_force_of_a_moved_table_is_its_inertia(frequency_hz: float) -> None:
+    # the hands move the table alone (the partner only carries its weight): F = m a, so
+    # F / X = -m w^2, in phase; no force in phase with the velocity (a spurious damper
+    # larger than B made the engaged admittance law oscillate: docs/mujoco.md)
+    response = _sine_response(HumanoidHostParameters(), frequency_hz)
+    mass = -response / (2.0 * np.pi * frequency_hz) ** 2
+    assert 9.0 < mass.real < 14.0
+    assert abs(np.degrees(np.angle(mass))) < 15.0

@@ -10,8 +10,13 @@ import pandas as pd
 import pytest
 
 from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
+from cocarry.planning.primitive import Primitive
 from cocarry.scenario import load_scenario
+from cocarry.scheme.role import Role
 from cocarry.simulation.backends import make_simulator
+from cocarry.simulation.human.impedance_human import ImpedanceHuman
+from cocarry.simulation.human.intention_segment import IntentionSegment
+from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.mujoco.humanoid_model import warning_counts
 from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator
 
@@ -35,8 +40,7 @@ def test_backend_is_registered() -> None:
 # slow: about 10 s of wall time
 def test_standing_with_the_table_5_s_is_stable() -> None:
     # the scenario path with the start-up hold over the whole run: the partner grasps at
-    # 1.2 s, the robot estimates the mass and holds X still (the admittance law engaged is
-    # not stable on this backend yet: see docs/mujoco.md)
+    # 1.2 s, the robot estimates the mass and holds X still
     sim = MujocoSimulator(short("straight_walk", 5.0, startup_s=6.0))
     sim.run()
     frame = sim.frame()
@@ -56,6 +60,59 @@ def test_standing_with_the_table_5_s_is_stable() -> None:
     assert (late["Ftrue_z"] + late["Fh_z"]).mean() == pytest.approx(table_weight, rel=0.05)
 
 
+class PullingPartner(PartnerModel):
+    """The scenario's partner, plus a gentle pull along +x ramped in from ``start_s``."""
+
+    def __init__(self, inner: PartnerModel, pull_n: float, start_s: float) -> None:
+        self.inner = inner
+        self.pull_n = pull_n
+        self.start_s = start_s
+
+    def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> np.ndarray:
+        wrench = self.inner.step(time_s, grasp, robot_role).copy()
+        wrench[0] += self.pull_n * min(max(time_s - self.start_s, 0.0), 1.0)
+        return wrench
+
+    def intention_label(self, time_s: float) -> Primitive | None:
+        return self.inner.intention_label(time_s)
+
+    @property
+    def leading(self) -> bool:
+        return self.inner.leading
+
+
+# slow: about 3 s of wall time
+def test_standing_with_the_admittance_engaged_10_s_is_stable() -> None:
+    # the law engages at 2 s; the partner stands still, then pulls gently (3 N from 6 s:
+    # X moves inside the dead-zone of the body regulator, so the robot does not step)
+    scenario = dataclasses.replace(
+        short("straight_walk", 10.0), intention=(IntentionSegment("stop", 11.0),)
+    )
+    probe = MujocoSimulator(scenario)
+    assert isinstance(probe.partner, ImpedanceHuman)
+    sim = MujocoSimulator(scenario, partner=PullingPartner(probe.partner, 3.0, 6.0))
+    sim.run()
+    frame = sim.frame()
+    assert sim.failure is None
+    assert warning_counts(sim.host.data) == {}
+    assert frame["t"].iloc[-1] == pytest.approx(10.0, abs=0.01)
+    assert frame["running"].iloc[-1] == 1.0
+    assert (frame["primitive"].iloc[-100:] == "stop").all()
+    pelvis = sim.host.data.xpos[sim.host.scene.body_id("base_link")][2]
+    assert pelvis > 0.9
+    engaged = frame[frame["t"] > 2.0]
+    # no oscillation: X and the hands stay within a few centimetres, the force is small
+    for column in ("X_x", "X_y", "hands_x", "hands_y"):
+        assert np.ptp(engaged[column]) < 0.05, column
+    assert engaged["Ftrue_x"].abs().max() < 15.0
+    still = frame[(frame["t"] > 3.0) & (frame["t"] < 6.0)]
+    pulled = frame[frame["t"] > 8.0]
+    # the pull moves the compliant robot a little towards the partner
+    assert pulled["X_x"].mean() - still["X_x"].mean() > 0.005
+    # the hands hold the table (static force balance: the robot resists the pull)
+    assert pulled["Ftrue_x"].mean() == pytest.approx(-pulled["Fh_x"].mean(), abs=1.0)
+
+
 def test_log_has_the_dyad_schema_and_same_seed_same_log() -> None:
     scenario = short("straight_walk", 0.5)
     a = MujocoSimulator(scenario, seed=3)
@@ -67,12 +124,7 @@ def test_log_has_the_dyad_schema_and_same_seed_same_log() -> None:
     pd.testing.assert_frame_equal(fa, fb)
 
 
-# slow: about 10 s of wall time
-@pytest.mark.xfail(
-    strict=True,
-    reason="the engaged admittance law oscillates with the simulated arms and walking "
-    "(docs/mujoco.md, 'What does not work yet')",
-)
+# slow: about 2 s of wall time
 def test_short_walk_with_the_table_succeeds() -> None:
     sim = MujocoSimulator(short("straight_walk", 8.0))
     sim.run()

@@ -115,6 +115,9 @@ class HumanoidHost:
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
         self.last_wrench: HandsWrench | None = None
+        self._tool_velocity: dict[str, np.ndarray] = {}
+        self._ctrl_previous = np.zeros(self.model.nu)
+        self._sensordata_sum = np.zeros(self.model.nsensordata)
         self._last_warning_time = -np.inf
         self._warnings_seen: dict[str, int] = {}
         self.reset()
@@ -143,6 +146,8 @@ class HumanoidHost:
         }
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
+        self._ctrl_previous = data.ctrl.copy()
+        self._tool_velocity = self._tool_velocities()
         self.last_wrench = self.wrench_estimator.estimate(data)
         self._warnings_seen = {}
 
@@ -211,34 +216,72 @@ class HumanoidHost:
     def time_s(self) -> float:
         return float(self.data.time)
 
-    def sense(self) -> HandsWrench:
-        """The F of the admittance law: the hands' wrench on the table, at X, world frame."""
-        wrench = self.wrench_estimator.estimate(self.data)
+    def sense(self, sensordata: np.ndarray | None = None) -> HandsWrench:
+        """The F of the admittance law: the hands' wrench on the table, at X, world frame.
+
+        Args:
+            sensordata: The wrist readings to use (the tick's average); the current ones if
+                omitted.
+        """
+        p = self.parameters
+        acceleration = None
+        if p.compensate_tool_inertia:
+            # the tick's mean acceleration of each tool, consistent with averaged readings
+            velocity = self._tool_velocities()
+            acceleration = {
+                side: (velocity[side] - self._tool_velocity[side]) / p.control_period_s
+                for side in velocity
+            }
+            self._tool_velocity = velocity
+        wrench = self.wrench_estimator.estimate(self.data, sensordata, acceleration)
         std = self.parameters.wrench_noise_std_n
         if std > 0.0:
             noisy = wrench.force_world + self._rng.normal(0.0, std, 3)
             wrench = HandsWrench(noisy, wrench.torque_world, wrench.position_x_world)
         return wrench
 
+    def _tool_velocities(self) -> dict[str, np.ndarray]:
+        return {
+            side: self.wrench_estimator.tool_velocity_world(self.data, side)
+            for side in ("left", "right")
+        }
+
     def step(self) -> dict[str, float]:
         """One control tick; returns its telemetry under stable names."""
         p = self.parameters
+        data = self.data
         t0 = time.perf_counter()
+        previous = self._ctrl_previous
+        target = previous
         try:
-            self.data.ctrl[:] = self.ik.solve(self.targets, p.control_period_s)
+            target = self.ik.solve(self.targets, p.control_period_s)
         except SolverFailure:
             # safe behaviour: keep the previous joint targets
             self._warn("ik", "whole-body IK failed; joint targets held")
         t1 = time.perf_counter()
         partner_s = 0.0
-        for _ in range(p.substeps):
+        n = p.substeps
+        interpolate = p.interpolate_joint_targets
+        average = p.average_wrist_sensing
+        sums = self._sensordata_sum
+        sums[:] = 0.0
+        for k in range(n):
+            # joint targets ramped over the tick, as a joint controller faster than the
+            # IK does: a step every tick excites the arms at 200 Hz, and the wrist
+            # sensors sampled once per tick alias that into a force proportional to the
+            # hands' velocity (measured: 280 N.s/m, more than B)
+            data.ctrl[:] = previous + (k + 1) / n * (target - previous) if interpolate else target
             ta = time.perf_counter()
-            self.partner.apply(self.data)
+            self.partner.apply(data)
             tb = time.perf_counter()
-            mujoco.mj_step(self.model, self.data)
+            mujoco.mj_step(self.model, data)
+            if average:
+                sums += data.sensordata
             partner_s += tb - ta
+        self._ctrl_previous = np.array(target, dtype=float)
         t2 = time.perf_counter()
-        self.last_wrench = self.sense()
+        # the wrist readings averaged over the tick (anti-aliasing before the 200 Hz sampling)
+        self.last_wrench = self.sense(sums / n if average else None)
         t3 = time.perf_counter()
         self.timings_s["ik"] += t1 - t0
         self.timings_s["partner"] += partner_s

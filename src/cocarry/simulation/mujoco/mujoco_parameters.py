@@ -94,6 +94,25 @@ class HumanoidHostParameters(Parameters):
         le=50.0,
     )
 
+    interpolate_joint_targets: bool = param(
+        True,
+        "-",
+        "Ramp the IK's joint targets over the physics steps of a control tick (a joint "
+        "controller faster than the IK) instead of stepping them once per tick",
+    )
+    average_wrist_sensing: bool = param(
+        True,
+        "-",
+        "Average the wrist force-torque readings over the physics steps of a tick before "
+        "sampling them at the control rate (the sensor's anti-aliasing)",
+    )
+    compensate_tool_inertia: bool = param(
+        True,
+        "-",
+        "Subtract the inertial force of the tools beyond the wrist sensors (flange and "
+        "gripper, 1.4 kg each), from their measured acceleration, not only their weight",
+    )
+
     def validate(self) -> None:
         ratio = self.control_period_s / self.physics_timestep_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:

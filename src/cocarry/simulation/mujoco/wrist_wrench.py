@@ -65,33 +65,81 @@ class WristWrenchEstimator:
             data.site_xpos[self._hand_site["left"]] + data.site_xpos[self._hand_site["right"]]
         )
 
+    @property
+    def tool_mass_kg(self) -> dict[str, float]:
+        """Mass [kg] beyond each wrist sensor (flange and gripper)."""
+        return dict(self._tool_mass)
+
+    def tool_velocity_world(self, data: mujoco.MjData, side: str) -> np.ndarray:
+        """Linear velocity [m/s] of the centre of mass of the tool beyond ``side``'s sensor."""
+        velocity6 = np.zeros(6)
+        mujoco.mj_objectVelocity(
+            self._humanoid.model,
+            data,
+            mujoco.mjtObj.mjOBJ_BODY,
+            self._tool_body[side],
+            velocity6,
+            0,
+        )
+        return velocity6[3:].copy()
+
     def hand_on_object(
-        self, data: mujoco.MjData, side: str
+        self,
+        data: mujoco.MjData,
+        side: str,
+        sensordata: np.ndarray | None = None,
+        tool_acceleration_world: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """One hand's compensated wrench on the object about its sensor.
+
+        Args:
+            data: The simulation state (sensor frames, tool pose).
+            side: ``"left"`` or ``"right"``.
+            sensordata: Readings to use instead of ``data.sensordata`` (e.g. averaged).
+            tool_acceleration_world: Acceleration [m/s^2] of the tool's centre of mass;
+                static compensation if omitted.
 
         Returns:
             (force_world [N], torque_world [N.m] about the sensor, sensor position_world [m]).
         """
+        readings = data.sensordata if sensordata is None else sensordata
         site = self._site[side]
         rotation_site_world = data.site_xmat[site].reshape(3, 3)
         position_site_world = data.site_xpos[site].copy()
-        force_world = rotation_site_world @ data.sensordata[self._force_sensor[side]]
-        torque_world = rotation_site_world @ data.sensordata[self._torque_sensor[side]]
-        weight_world = self._tool_mass[side] * self._gravity_world
+        force_world = rotation_site_world @ readings[self._force_sensor[side]]
+        torque_world = rotation_site_world @ readings[self._torque_sensor[side]]
+        specific = self._gravity_world
+        if tool_acceleration_world is not None:
+            specific = specific - tool_acceleration_world
+        # (dynamic) balance of the tool: w_object_on_hand = w_forearm + m (g - a)
+        load_world = self._tool_mass[side] * specific
         com_world = data.subtree_com[self._tool_body[side]]
-        # static balance of the tool: w_object_on_hand = -(w_forearm + w_gravity)
-        force_world = force_world + weight_world
-        torque_world = torque_world + cross3(com_world - position_site_world, weight_world)
+        force_world = force_world + load_world
+        torque_world = torque_world + cross3(com_world - position_site_world, load_world)
         return force_world, torque_world, position_site_world
 
-    def estimate(self, data: mujoco.MjData) -> HandsWrench:
-        """The summed wrench of both hands on the object, about X, in the world frame."""
+    def estimate(
+        self,
+        data: mujoco.MjData,
+        sensordata: np.ndarray | None = None,
+        tool_acceleration_world: dict[str, np.ndarray] | None = None,
+    ) -> HandsWrench:
+        """The summed wrench of both hands on the object, about X, in the world frame.
+
+        Args:
+            data: The simulation state.
+            sensordata: Readings to use instead of ``data.sensordata`` (e.g. averaged).
+            tool_acceleration_world: Per side, the tool's acceleration [m/s^2] for the
+                dynamic compensation; static compensation if omitted.
+        """
         x_world = self.hands_middle_world(data)
         force = np.zeros(3)
         torque = np.zeros(3)
         for side in SIDES:
-            f, tau, p = self.hand_on_object(data, side)
+            acceleration = (
+                None if tool_acceleration_world is None else tool_acceleration_world[side]
+            )
+            f, tau, p = self.hand_on_object(data, side, sensordata, acceleration)
             force += f
             torque += tau + cross3(p - x_world, f)
         return HandsWrench(force, torque, x_world)

@@ -39,7 +39,7 @@ FOLLOWER_RULES: tuple[CueRule, ...] = (
     CueRule(P.WALK_TURN, (C.FRONTAL_REST,), P.TURN),
     CueRule(P.TURN, (C.FRONTAL_MOTION,), P.WALK_TURN),
     CueRule(P.TURN, (C.ANGULAR_REST,), P.STOP),
-    CueRule(P.SIDE, (C.FRONTAL_MOTION, C.LATERAL_REST), P.WALK),
+    CueRule(P.SIDE, (C.FRONTAL_MOTION,), P.WALK),
     CueRule(P.SIDE, (C.LATERAL_REST,), P.STOP),
 )
 

@@ -42,7 +42,9 @@ def test_update_is_the_exact_solution_of_3_for_held_inputs():
         t = i * period
         expected = x_eq + (np.array([0.2, -0.1, 0.05, 0.3]) - x_eq) * np.exp(-k / b * t)
         np.testing.assert_allclose(law.state.position, expected, atol=1e-12)
-        np.testing.assert_allclose(law.state.velocity, (k * xd - force - k * law.state.position) / b, atol=1e-12)
+        np.testing.assert_allclose(
+            law.state.velocity, (k * xd - force - k * law.state.position) / b, atol=1e-12
+        )
 
 
 def test_zero_stiffness_axis_is_a_pure_damper():

@@ -1,5 +1,7 @@
 """The FSM graph: its stated properties, and refusal of forbidden transitions."""
 
+import itertools
+
 import pytest
 
 from cocarry.errors import CocarryError, ForbiddenTransition
@@ -17,7 +19,7 @@ def test_side_never_follows_walk_and_there_is_no_diagonal():
 
 def test_table_i_sequence_is_allowed_and_stop_is_reachable_everywhere():
     seq = [P.STOP, P.WALK, P.WALK, P.STOP, P.SIDE, P.WALK, P.WALK_TURN, P.STOP]
-    assert all(DEFAULT_GRAPH.allows(a, b) for a, b in zip(seq, seq[1:], strict=False))
+    assert all(DEFAULT_GRAPH.allows(a, b) for a, b in itertools.pairwise(seq))
     assert all(DEFAULT_GRAPH.allows(p, P.STOP) for p in Primitive)
 
 
@@ -34,5 +36,5 @@ def test_fsm_refuses_a_forbidden_transition():
 def test_graph_validation():
     with pytest.raises(CocarryError, match="reachable"):
         TransitionGraph.from_pairs([("stop", "walk")])
-    with pytest.raises(ValueError):
+    with pytest.raises(CocarryError, match="primitives are"):
         TransitionGraph.from_pairs([("stop", "diagonal")])

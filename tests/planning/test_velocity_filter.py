@@ -41,7 +41,9 @@ def test_acceleration_matches_finite_differences():
     np.testing.assert_allclose(mean, 0.5 * (a0 + a1), rtol=1e-4)
 
 
-@pytest.mark.parametrize(("omega", "period"), [(0.0, 0.01), (-1.0, 0.01), (1.0, 0.0), (math.nan, 0.1)])
+@pytest.mark.parametrize(
+    ("omega", "period"), [(0.0, 0.01), (-1.0, 0.01), (1.0, 0.0), (math.nan, 0.1)]
+)
 def test_invalid(omega, period):
     with pytest.raises(InvalidParameter):
         CriticallyDampedFilter(omega, period)

@@ -51,8 +51,14 @@ class TransitionGraph:
         cls, pairs: Iterable[tuple[Primitive | str, Primitive | str]]
     ) -> TransitionGraph:
         edges = set()
+        names = ", ".join(p.value for p in Primitive)
         for a, b in pairs:
-            pa, pb = Primitive(a), Primitive(b)
+            try:
+                pa, pb = Primitive(a), Primitive(b)
+            except ValueError:
+                raise CocarryError(
+                    f"transition graph: ({a}, {b}): primitives are {names}"
+                ) from None
             if pa == pb:
                 raise CocarryError(f"transition graph: self-transition {pa} is implicit")
             edges.add((pa, pb))

@@ -59,8 +59,8 @@ def make_simulator(
     if backend == "mujoco" and backend not in BACKENDS:
         try:
             import cocarry.simulation.mujoco.mujoco_backend  # noqa: F401  (registers itself)
-        except ImportError:
-            pass
+        except ImportError as exc:
+            raise CocarryError(f"the mujoco backend cannot be loaded: {exc}") from exc
     factory = BACKENDS.get(backend)
     if factory is None:
         raise CocarryError(f"unknown backend {backend!r}: one of {', '.join(sorted(BACKENDS))}")

@@ -64,6 +64,12 @@ class WholeBodyIkParameters(Parameters):
     hand_position_cost: float = param(50.0, "1/m", "Hands position task cost", gt=0.0)
     hand_orientation_cost: float = param(5.0, "1/rad", "Hands orientation task cost", ge=0.0)
     posture_cost: float = param(0.1, "1/rad", "Posture task cost (regularisation)", ge=0.0)
+    pelvis_orientation_cost: float = param(
+        20.0,
+        "1/rad",
+        "Pelvis orientation task cost (roll and pitch of the posture, yaw of the feet); 0: off",
+        ge=0.0,
+    )
     damping: float = param(1e-3, "-", "Levenberg-Marquardt damping of the IK QP", ge=0.0)
     solver: str = param(
         "daqp", "-", "QP solver used by mink", choices=("daqp", "quadprog", "osqp", "proxqp")

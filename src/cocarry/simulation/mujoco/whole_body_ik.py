@@ -78,13 +78,33 @@ class WholeBodyIk:
             )
             for s in SIDES
         }
+        # the pelvis kept at its posture's roll and pitch, turned with the feet: without it
+        # the IK leans the whole body forward to reach X (measured: 20-30 degrees walking)
+        self._pelvis = mink.FrameTask(
+            "base_link", "body", position_cost=0.0, orientation_cost=p.pelvis_orientation_cost
+        )
+        initial = self.configuration
+        self._pelvis_rotation_posture = initial.get_transform_frame_to_world(
+            "base_link", "body"
+        ).as_matrix()[:3, :3]
+        self._feet_yaw_posture = self._feet_yaw(
+            initial.get_transform_frame_to_world("left_sole_link", "site").as_matrix(),
+            initial.get_transform_frame_to_world("right_sole_link", "site").as_matrix(),
+        )
         self._com = mink.ComTask(cost=np.array(p.com_cost))
         self._posture = mink.PostureTask(model, cost=p.posture_cost)
         self._posture.set_target(np.array(posture_qpos, dtype=float))
         self._limits: list[mink.Limit] = [mink.ConfigurationLimit(model)]
         self._tasks: list[mink.Task] = [self._com, *self._hands.values(), self._posture]
+        if p.pelvis_orientation_cost > 0.0:
+            self._tasks.append(self._pelvis)
         self._constraints: list[mink.Task] = list(self._feet.values())
         self._root = robot.free_joint_qpos(ROOT_JOINT)
+
+    @staticmethod
+    def _feet_yaw(transform_left_world: np.ndarray, transform_right_world: np.ndarray) -> float:
+        heading = transform_left_world[:2, 0] + transform_right_world[:2, 0]
+        return float(np.arctan2(heading[1], heading[0]))
 
     def reset(self, qpos_robot: np.ndarray) -> None:
         """Set the reference configuration (robot qpos, floating base included)."""
@@ -131,6 +151,16 @@ class WholeBodyIk:
         self._hands["left"].set_target(mink.SE3.from_matrix(targets.transform_left_hand_world))
         self._hands["right"].set_target(mink.SE3.from_matrix(targets.transform_right_hand_world))
         self._com.set_target(np.asarray(targets.com_world, dtype=float))
+        turn = (
+            self._feet_yaw(targets.transform_left_sole_world, targets.transform_right_sole_world)
+            - self._feet_yaw_posture
+        )
+        c, s = np.cos(turn), np.sin(turn)
+        pelvis = np.eye(4)
+        pelvis[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ (
+            self._pelvis_rotation_posture
+        )
+        self._pelvis.set_target(mink.SE3.from_matrix(pelvis))
         try:
             velocity = mink.solve_ik(
                 self.configuration,

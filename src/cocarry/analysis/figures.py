@@ -186,6 +186,57 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
     plt.close(fig)
 
 
+def _footprints(frame: pd.DataFrame, side: str) -> list[tuple[float, float, float]]:
+    """The distinct poses where a foot stood (flat on the ground)."""
+    x = frame[f"{side}_foot_x"].to_numpy()
+    y = frame[f"{side}_foot_y"].to_numpy()
+    z = frame[f"{side}_foot_z"].to_numpy()
+    yaw = frame[f"{side}_foot_yaw"].to_numpy()
+    steps: list[tuple[float, float, float]] = []
+    for i in np.flatnonzero(np.isfinite(x) & (np.abs(z) < 1e-6)):
+        pose = (float(x[i]), float(y[i]), float(yaw[i]))
+        if (
+            not steps
+            or np.hypot(pose[0] - steps[-1][0], pose[1] - steps[-1][1]) > 0.01
+            or abs(pose[2] - steps[-1][2]) > 0.02
+        ):
+            steps.append(pose)
+    return steps
+
+
+def walking_figure(
+    frame: pd.DataFrame,
+    walls: Sequence[Wall],
+    doors: Sequence[Door],
+    path: Path,
+    foot_size: tuple[float, float] = (0.22, 0.14),
+) -> bool:
+    """Top view of the walking: footsteps, CoM and ZMP over the walls. False if no legs."""
+    if "com_x" not in frame or not np.isfinite(frame["com_x"]).any():
+        return False
+    fig, ax = plt.subplots(figsize=(7, 6))
+    draw_world(ax, walls, doors)
+    half = np.array(foot_size) / 2
+    for side, color in (("left", "#1f77b4"), ("right", "#d62728")):
+        for x, y, yaw in _footprints(frame, side):
+            corners = rectangle_corners(np.array([x, y]), half, yaw)
+            ax.add_patch(Polygon(corners, closed=True, fill=False, ec=color, lw=0.8))
+        ax.plot([], [], color=color, lw=0.8, label=f"{side} footsteps")
+    ax.plot(frame["zmp_x"], frame["zmp_y"], color="#2ca02c", lw=0.6, label="ZMP")
+    ax.plot(frame["com_x"], frame["com_y"], "k-", lw=1.2, label="CoM")
+    ax.plot(frame["hands_x"], frame["hands_y"], ":", color="#ff7f0e", lw=1.2, label="hands X")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Walking: footsteps, CoM and ZMP")
+    ax.legend(loc="best", fontsize=8)
+    ax.autoscale_view()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return True
+
+
 def write_figures(
     frame: pd.DataFrame,
     folder: Path,
@@ -205,4 +256,6 @@ def write_figures(
     velocity_figure(frame, paths[1])
     force_figure(frame, paths[2])
     primitive_figure(frame, paths[3])
+    if walking_figure(frame, walls, doors, folder / "walking.png"):
+        paths.append(folder / "walking.png")
     return paths

@@ -67,6 +67,28 @@ NUMERIC_COLUMNS: tuple[Column, ...] = (
     Column("mass_estimate", "kg", "M estimated at start-up (NaN before)"),
 )
 
+# The robot's legs (issue 3): hosts whose robot does not walk leave them NaN / "none".
+WALKING_COLUMNS: tuple[Column, ...] = (
+    Column("com_x", "m", "centre of mass, x (walking pattern generator)"),
+    Column("com_y", "m", "centre of mass, y"),
+    Column("com_vx", "m/s", "centre of mass velocity, x"),
+    Column("com_vy", "m/s", "centre of mass velocity, y"),
+    Column("zmp_x", "m", "zero moment point, x"),
+    Column("zmp_y", "m", "zero moment point, y"),
+    Column("left_foot_x", "m", "left foot centre, x"),
+    Column("left_foot_y", "m", "left foot centre, y"),
+    Column("left_foot_z", "m", "left foot sole height (swing lift)"),
+    Column("left_foot_yaw", "rad", "left foot yaw"),
+    Column("right_foot_x", "m", "right foot centre, x"),
+    Column("right_foot_y", "m", "right foot centre, y"),
+    Column("right_foot_z", "m", "right foot sole height (swing lift)"),
+    Column("right_foot_yaw", "rad", "right foot yaw"),
+    Column("walk_ref_vx", "m/s", "reference velocity of the walking MPC, frontal (robot frame)"),
+    Column("walk_ref_vy", "m/s", "reference velocity of the walking MPC, lateral"),
+    Column("walk_ref_wz", "rad/s", "reference velocity of the walking MPC, yaw rate"),
+    Column("walk_safe_stop", "-", "1 while a solver fault forces the walking to a safe stop"),
+)
+
 TEXT_COLUMNS: tuple[Column, ...] = (
     Column("primitive", "-", "primitive of the active planner ('none' for passive/oracle-free)"),
     Column(
@@ -75,11 +97,14 @@ TEXT_COLUMNS: tuple[Column, ...] = (
     Column("role", "-", "the robot's role: follower, leader, standalone"),
     Column("intention", "-", "ground-truth primitive of the leader ('none' when unknown)"),
     Column("human_role", "-", "the partner's role: leader, follower, none"),
+    Column("support_phase", "-", "walking support: double, left, right ('none' if no legs)"),
 )
 
-ALL_COLUMNS = NUMERIC_COLUMNS + TEXT_COLUMNS
-NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
+ALL_COLUMNS = NUMERIC_COLUMNS + WALKING_COLUMNS + TEXT_COLUMNS
+BASE_NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
+NUMERIC_NAMES = BASE_NUMERIC_NAMES + tuple(c.name for c in WALKING_COLUMNS)
 TEXT_NAMES = tuple(c.name for c in TEXT_COLUMNS)
+BASE_TEXT_NAMES = TEXT_NAMES[:-1]
 
 
 def schema_markdown(extra: tuple[Column, ...] = ()) -> str:

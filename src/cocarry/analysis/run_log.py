@@ -41,11 +41,18 @@ class RunRecorder:
         self.rows = 0
 
     def append(self, values: Sequence[float] | np.ndarray, texts: Sequence[str]) -> None:
+        """Add one row. A host whose robot has no legs may give only the columns before the
+        walking ones (and the texts before ``support_phase``): the rest is NaN / 'none'."""
         if self.rows == len(self._values):
             self._values = np.concatenate([self._values, np.full_like(self._values, np.nan)])
             self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
-        self._values[self.rows] = values
+        if len(values) == len(self.numeric):
+            self._values[self.rows] = values
+        else:
+            self._values[self.rows, : len(values)] = values  # the rest stays NaN
         codes = self._codes[self.rows]
+        if len(texts) < len(self.text):
+            texts = (*texts, *("none",) * (len(self.text) - len(texts)))
         for i, word in enumerate(texts):
             vocab = self._vocab[i]
             code = vocab.get(word)

@@ -21,8 +21,23 @@ from cocarry.simulation.human.intention_segment import IntentionSegment
 from cocarry.simulation.world.door import Door
 from cocarry.simulation.world.goal_region import GoalRegion
 from cocarry.simulation.world.wall import Wall
+from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
+from cocarry.walking.walking_parameters import WalkingParameters
 
 FOLLOWERS = ("proactive", "passive", "oracle")
+
+
+@dataclass(frozen=True)
+class WalkingSetup(Parameters):
+    """The robot's legs: the walking pattern generator and the body-follows-hands regulator."""
+
+    enabled: bool = param(
+        True, "-", "the robot walks (V.B); false: its body is carried rigidly behind the hands"
+    )
+    pattern_generator: WalkingParameters = param(WalkingParameters(), "-", "Herdt 2010 MPC")
+    regulator: BodyFollowsHandsParameters = param(
+        BodyFollowsHandsParameters(), "-", "body-follows-hands regulator"
+    )
 
 
 @dataclass(frozen=True)
@@ -71,6 +86,7 @@ class Scenario(Parameters):
     roles: RoleSetup = param(RoleSetup(), "-", "roles and leader input")
     table: TableParameters = param(TableParameters(), "-", "the carried table")
     robot: RobotParameters = param(RobotParameters(), "-", "the simulated robot")
+    walking: WalkingSetup = param(WalkingSetup(), "-", "the robot's legs")
     human: HumanParameters = param(HumanParameters(), "-", "the simulated partner")
     intention: tuple[IntentionSegment, ...] = param((), "-", "the partner's scripted intention")
     walls: tuple[Wall, ...] = param((), "-", "walls")

@@ -35,6 +35,9 @@ from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.world.goal_region import GoalRegion
 from cocarry.simulation.world.world_map import WorldMap
+from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
+from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
+from cocarry.walking.walking_state import WalkingState
 
 log = logging.getLogger(__name__)
 
@@ -88,6 +91,18 @@ class DyadSimulator:
             )
         else:
             self.partner = None
+        self.walker: WalkingPatternGenerator | None = None
+        self.regulator: BodyFollowsHandsRegulator | None = None
+        self.walking_state: WalkingState | None = None
+        if scenario.walking.enabled:
+            x, y, yaw = scenario.robot.initial_pose
+            back = scenario.walking.regulator.hands_offset_m
+            body = (x - back * math.cos(yaw), y - back * math.sin(yaw), yaw)
+            self.walker = WalkingPatternGenerator(
+                scenario.walking.pattern_generator, self.period_s, body
+            )
+            self.regulator = BodyFollowsHandsRegulator(scenario.walking.regulator)
+            self.walking_state = self.walker.state()
         self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
         self.has_goal = scenario.goal is not None
         steps = math.ceil(scenario.duration_s / self.period_s) + 1
@@ -137,8 +152,18 @@ class DyadSimulator:
         ux, uy = math.cos(yaw), math.sin(yaw)
         h = self._table_half[0]
         center = np.array([px + h * ux, py + h * uy])
-        back = self.scenario.robot.footprint_offset_m
-        robot_body = np.array([px - back * ux, py - back * uy])
+        if (
+            self.walker is not None
+            and self.regulator is not None
+            and self.walking_state is not None
+        ):
+            # V.B: the body follows the hands; the pattern generator walks it there.
+            reference = self.regulator.step((px, py, yaw), self.walking_state)
+            self.walking_state = self.walker.step(reference)
+            robot_body = self.walking_state.com_position[:2]
+        else:
+            back = self.scenario.robot.footprint_offset_m
+            robot_body = np.array([px - back * ux, py - back * uy])
         ahead = self.scenario.human.footprint_offset_m
         human_body = np.array([grasp_pose[0] + ahead * ux, grasp_pose[1] + ahead * uy])
         hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
@@ -209,7 +234,23 @@ class DyadSimulator:
                 ),
             )
         )
-        self.recorder.append(values, self._texts(t, out.primitive, out.planner, out.role))
+        texts = self._texts(t, out.primitive, out.planner, out.role)
+        w = self.walking_state
+        if w is not None:
+            values = np.concatenate(
+                (
+                    values,
+                    w.com_position[:2],
+                    w.com_velocity[:2],
+                    w.zmp,
+                    w.left_foot_pose,
+                    w.right_foot_pose,
+                    w.reference_velocity_local,
+                    (float(w.safe_stop),),
+                )
+            )
+            texts = (*texts, str(w.support_phase))
+        self.recorder.append(values, texts)
         self.step_index += 1
         if (
             self.goal_time_s is not None

@@ -79,15 +79,16 @@ def test_closed_loop_body_follows_hands_straight_then_turn() -> None:
     assert gen.failures == 0
     err = np.array(errors)
     steady = err[err[:, 0] > 6.0]  # after the start transient
-    # Stated bounds (docs/walking.md): frontal, the dead-zone plus the proportional lag
-    # v / K at 0.3 m/s plus 4 cm; lateral, the dead-zone plus 15 cm (the lag of a pure
-    # proportional law cuts the corner during the turn; measured 0.18 m); yaw, 0.25 rad
-    # during the turn.
-    assert np.abs(steady[:, 1]).max() < REG.dead_zone_x_m + 0.3 / REG.gain_x + 0.04
-    assert np.abs(steady[:, 2]).max() < REG.dead_zone_y_m + 0.15
-    assert np.abs(steady[:, 3]).max() < 0.25
-    # On the straight parts, lateral within the dead-zone plus 2 cm.
+    # Stated bounds (docs/walking.md), with the feed-forward of the hands' velocity: frontal
+    # 12 cm during the turn (measured 10.5 cm; 17.3 cm without the feed-forward); lateral, the
+    # dead-zone plus 5 cm (measured 7.1 cm during the turn; 17.5 cm without); yaw, 0.2 rad.
+    assert np.abs(steady[:, 1]).max() < 0.12
+    assert np.abs(steady[:, 2]).max() < REG.dead_zone_y_m + 0.05
+    assert np.abs(steady[:, 3]).max() < 0.2
+    # On the first straight (0.3 m/s): frontal lag within 5 cm (measured 1.8 cm; 16.9 cm
+    # without the feed-forward), lateral within the dead-zone plus 2 cm.
     straight = err[(err[:, 0] > 4.0) & (err[:, 0] < 7.5)]
+    assert np.abs(straight[:, 1]).max() < 0.05
     assert np.abs(straight[:, 2]).max() < REG.dead_zone_y_m + 0.02
     # At the end (hands stopped), the body settles near the dead-zone.
     final = err[-1]
@@ -113,3 +114,18 @@ def test_lateral_integral_acts_on_a_static_lateral_error_while_walking() -> None
     # integral settles in a slow limit cycle of about +-5 cm rather than at zero.
     assert max(abs(e) for e in lateral) < REG.dead_zone_y_m + 0.03
     assert min(lateral) < 0.0
+
+
+def test_feedforward_uses_the_given_hands_velocity_with_saturation() -> None:
+    gen = WalkingPatternGenerator()
+    state = gen.step((0.0, 0.0, 0.0))
+    hands = (REG.hands_offset_m, 0.0, 0.0)  # desired CoM on the CoM: no proportional action
+    reg = BodyFollowsHandsRegulator(REG)
+    vx, vy, wz = reg.step(hands, state, hands_velocity_world=(0.3, -0.1, 0.0))
+    assert (vx, vy, wz) == pytest.approx((0.3, -0.1, 0.0))
+    vx, _, _ = reg.step(hands, state, hands_velocity_world=(5.0, 0.0, 0.0))
+    assert vx == pytest.approx(REG.max_feedforward_velocity_m_s)
+    off = BodyFollowsHandsRegulator(BodyFollowsHandsParameters(feedforward=False))
+    assert off.step(hands, state, hands_velocity_world=(0.3, 0.0, 0.0)) == (0.0, 0.0, 0.0)
+    with pytest.raises(InvalidParameter):
+        reg.step(hands, state, hands_velocity_world=(math.nan, 0.0, 0.0))

@@ -95,3 +95,30 @@ def test_plan_exhausted_falls_back_to_emergency_regulation() -> None:
     r = run([(0.0, 0.0, 0.0)] * 1000, generator=gen)
     assert gen.safe_stop
     assert np.linalg.norm(r.states[-1].com_position[:2]) < 1e-6
+
+
+@pytest.mark.parametrize("walk_s", [0.2, 0.6, 3.0])
+def test_safe_stop_never_drives_the_com_away(walk_s) -> None:  # type: ignore[no-untyped-def]
+    # Every solve fails once the reference stops (during the start-up, during the first step,
+    # in steady walking): the fallback replays the stored plan only while the contacts are
+    # those it was made for, then regulates the CoM over the feet.
+    ref = (0.5, 0.0, 0.4)
+    n = round(walk_s / 0.005)
+    probe = WalkingPatternGenerator(PARAMS, solver=FlakySolver(set()))
+    run([ref] * n, generator=probe)
+    calls = probe.mpc.solver.calls  # type: ignore[attr-defined]
+    solver = FlakySolver(set(range(calls + 1, 100_000)))
+    gen = WalkingPatternGenerator(PARAMS, solver=solver)
+    r = run([ref] * n + [(0.0, 0.0, 0.0)] * 1200, generator=gen)
+    assert gen.safe_stop
+    # Distance of the CoM outside the feet on the ground (0 inside).
+    excursion = max(
+        max(0.0, -signed_distance_inside(s.com_position[:2], support_hull(s, PARAMS, False)))
+        for s in r.states[n:]
+    )
+    # Stated bound (docs/walking.md): 0.2 m outside the feet (measured 0.11 to 0.18 m, with
+    # every later solve failing; the previous fallback left the feet by 0.3 to 0.8 m).
+    assert excursion < 0.2
+    final = r.states[-1]
+    centre = 0.5 * (final.left_foot_pose[:2] + final.right_foot_pose[:2])
+    assert np.linalg.norm(final.com_position[:2] - centre) < 0.12

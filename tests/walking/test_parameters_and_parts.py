@@ -30,7 +30,7 @@ from cocarry.walking import (
         ("zmp_margin_x_m", 0.2),
         ("zmp_margin_y_m", 0.07),
         ("step_lateral_min_m", 0.1),
-        ("feet_spacing_m", 0.5),
+        ("feet_spacing_m", 0.6),
         ("max_relative_yaw_rad", 2.0),
         ("jerk_weight", 0.0),
         ("qp_solver", "cplex"),

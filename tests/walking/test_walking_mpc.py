@@ -35,7 +35,8 @@ def test_hessian_gradient_and_zmp_rows_by_hand() -> None:
     vref = np.array([[0.2, 0.0], [0.2, 0.0]])
     qp = mpc.build(com_x, com_y, preview, vref)
     assert qp.n_footsteps == 0
-    a, b, c, am = 1.0, 1e-5, 1e-6, p.mean_velocity_weight
+    # Standing is not steady walking: the transient weight of the mean velocity applies.
+    a, b, c, am = 1.0, 1e-5, 1e-6, p.transient_mean_velocity_weight
     r = H_COM / G
     Pvu = np.array([[T**2 / 2, 0], [3 * T**2 / 2, T**2 / 2]])
     Pzu = np.array([[T**3 / 6 - T * r, 0], [7 * T**3 / 6 - T * r, T**3 / 6 - T * r]])

@@ -115,13 +115,29 @@ def test_mean_com_velocity_per_stride_converges_to_reference(reference) -> None:
         np.testing.assert_allclose(mean, reference[:2], atol=0.01)
 
 
-def test_lateral_walking_moves_sideways_but_below_the_reference() -> None:
-    # Known limitation (docs/walking.md): with 0.7 s single supports and the ZMP kept 2 cm
-    # inside 14 cm wide feet, sideways walking reaches only part of the reference.
-    r = run([(0.0, 0.1, 0.0)] * round(14.0 / 0.005), PARAMS)
+@pytest.mark.parametrize("vy", [0.05, 0.1, -0.2])
+def test_sideways_walking_tracks_the_reference(vy) -> None:  # type: ignore[no-untyped-def]
+    # Stated tolerance (docs/walking.md): 2.5 cm/s on the stride mean for |vy| <= 0.2 m/s
+    # (measured lag: 1.1 cm/s at 0.05, 1.5 cm/s at 0.1, 2.2 cm/s at 0.2 m/s).
+    stride_ticks = round(2 * PARAMS.step_duration_s / 0.005)
+    r = run([(0.0, vy, 0.0)] * round(14.0 / 0.005), PARAMS)
     assert r.generator.failures == 0
-    mean_vy = np.mean([s.com_velocity[1] for s in r.states[-640:]])
-    assert 0.03 < mean_vy <= 0.1
+    velocities = np.array([s.com_velocity[:2] for s in r.states])
+    start = next(
+        i
+        for i, s in enumerate(r.states)
+        if s.time_s > 6.0
+        and s.timing_phase == "transfer"
+        and r.states[i - 1].timing_phase == "swing"
+    )
+    means = [
+        velocities[k : k + stride_ticks].mean(axis=0)
+        for k in range(start, len(velocities) - stride_ticks, stride_ticks)
+    ]
+    assert len(means) >= 3
+    for mean in means:
+        assert abs(mean[1] - vy) <= 0.025
+        assert abs(mean[0]) <= 0.01
 
 
 def test_standing_still_is_stable() -> None:
@@ -211,3 +227,35 @@ def test_telemetry_has_stable_flat_names() -> None:
         assert key in tel
     assert all(isinstance(v, float | str) for v in tel.values())
     assert tel["support_phase"] == "double"
+
+
+# Stops requested during the start-up of a step, and fast starts with turns: each of these made
+# the QP infeasible before the stop could be deferred by a step.
+STOP_AND_START_CASES = [
+    ((0.3, 0.0, 0.0), 0.25),
+    ((0.5, 0.0, 0.0), 0.15),
+    ((0.5, 0.0, 0.0), 0.35),
+    ((0.5, 0.0, 0.0), 0.5),
+    ((0.5, 0.0, 0.0), 1.0),
+    ((0.5, 0.0, 0.5), 0.3),
+    ((-0.3, 0.0, 0.0), 0.3),
+    ((0.4, 0.2, -0.5), 0.25),
+    ((0.0, -0.2, 0.0), 0.45),
+    ((0.49, 0.0, 0.5), 4.0),
+]
+
+
+@pytest.mark.parametrize(("reference", "walk_s"), STOP_AND_START_CASES)
+def test_no_infeasible_qp_for_stops_during_start_up_and_fast_turning_starts(
+    reference, walk_s
+) -> None:  # type: ignore[no-untyped-def]
+    n = round(walk_s / 0.005)
+    r = run([reference] * n + [(0.0, 0.0, 0.0)] * 1200, PARAMS)
+    assert r.generator.failures == 0
+    final = r.states[-1]
+    assert final.timing_phase == "standing"
+    centre = 0.5 * (final.left_foot_pose[:2] + final.right_foot_pose[:2])
+    assert np.linalg.norm(final.com_position[:2] - centre) < 0.06
+    for state in r.states:
+        hull = support_hull(state, PARAMS, margin=False)
+        assert signed_distance_inside(state.zmp, hull) > 0.0, state.time_s

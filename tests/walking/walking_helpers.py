@@ -96,12 +96,20 @@ def random_references(
     rng: np.random.Generator, duration_s: float, dt: float = 0.005
 ) -> list[tuple[float, float, float]]:
     """Piecewise-constant references: random holds, values within and beyond the limits,
-    and stops."""
+    stops, and short bursts (a fast start with a turn, stopped during the start-up)."""
     refs: list[tuple[float, float, float]] = []
     while len(refs) * dt < duration_s:
         hold = rng.uniform(0.3, 3.0)
-        kind = rng.integers(0, 5)
-        if kind == 0:
+        kind = rng.integers(0, 6)
+        if kind == 5:
+            burst = (
+                float(rng.uniform(0.3, 0.6)),
+                float(rng.uniform(-0.25, 0.25)),
+                float(rng.uniform(-0.6, 0.6)),
+            )
+            refs.extend([burst] * round(rng.uniform(0.05, 0.6) / dt))
+            ref = (0.0, 0.0, 0.0)
+        elif kind == 0:
             ref = (0.0, 0.0, 0.0)
         elif kind == 1:
             ref = (float(rng.uniform(-0.6, 0.7)), 0.0, 0.0)

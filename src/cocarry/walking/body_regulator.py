@@ -17,6 +17,10 @@ def _dead_zone(error: float, width: float) -> float:
     return 0.0
 
 
+def _clamp(value: float, limit: float) -> float:
+    return min(max(value, -limit), limit)
+
+
 def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
@@ -32,6 +36,11 @@ class BodyFollowsHandsRegulator:
     per cycle, so the sway averages out. The integral only runs while walking and is reset when
     the robot stands with every error inside its dead-zone.
 
+    Feed-forward (``params.feedforward``, on by default; not in the paper): the velocity of the
+    desired CoM pose, in the robot frame and saturated, is added to the proportional output, so
+    that following hands at a constant velocity needs no error. The hands' velocity is passed
+    to :meth:`step` or, if not, estimated from successive poses through a first-order low-pass.
+
     Args:
         params: Regulator parameters.
     """
@@ -43,25 +52,43 @@ class BodyFollowsHandsRegulator:
         self._cycle_time = 0.0
         self._last_time: float | None = None
         self.error_local = (0.0, 0.0, 0.0)
+        #: Last feed-forward (vx [m/s], vy [m/s], wz [rad/s]) in the robot frame.
+        self.feedforward_local = (0.0, 0.0, 0.0)
+        self._last_hands: tuple[float, float, float] | None = None
+        self._hands_velocity = (0.0, 0.0, 0.0)
 
     def reset(self) -> None:
-        """Clear the integral term."""
+        """Clear the integral term and the hands' velocity estimate."""
         self.lateral_integral_m_s = 0.0
         self._cycle_sum = 0.0
         self._cycle_time = 0.0
         self._last_time = None
+        self._last_hands = None
+        self._hands_velocity = (0.0, 0.0, 0.0)
 
     def step(
-        self, hands_pose_world: tuple[float, float, float], walking_state: WalkingState
+        self,
+        hands_pose_world: tuple[float, float, float],
+        walking_state: WalkingState,
+        hands_velocity_world: tuple[float, float, float] | None = None,
     ) -> tuple[float, float, float]:
         """Reference velocity (vx [m/s], vy [m/s], wz [rad/s]) in the robot frame.
 
         Args:
             hands_pose_world: (x [m], y [m], yaw [rad]) of the middle of the hands.
             walking_state: Current output of the walking pattern generator.
+            hands_velocity_world: Optional (vx [m/s], vy [m/s], wz [rad/s]) of the hands in
+                the world frame, for the feed-forward; estimated from the poses if None.
         """
         if len(hands_pose_world) != 3 or not all(math.isfinite(v) for v in hands_pose_world):
             raise InvalidParameter("hands_pose_world", hands_pose_world, "three finite numbers")
+        if hands_velocity_world is not None and (
+            len(hands_velocity_world) != 3
+            or not all(math.isfinite(v) for v in hands_velocity_world)
+        ):
+            raise InvalidParameter(
+                "hands_velocity_world", hands_velocity_world, "three finite numbers"
+            )
         p = self.params
         hx, hy, hyaw = (float(v) for v in hands_pose_world)
         desired_x = hx - p.hands_offset_m * math.cos(hyaw)
@@ -76,9 +103,25 @@ class BodyFollowsHandsRegulator:
 
         dt = 0.0 if self._last_time is None else walking_state.time_s - self._last_time
         self._last_time = walking_state.time_s
+        hands_velocity = self._hands_velocity_world((hx, hy, hyaw), dt, hands_velocity_world)
         vx = p.gain_x * _dead_zone(ex, p.dead_zone_x_m)
         vy = p.gain_y * _dead_zone(ey, p.dead_zone_y_m)
         wz = p.gain_yaw * _dead_zone(eyaw, p.dead_zone_yaw_rad)
+        inside_dead_zones = vx == 0.0 and vy == 0.0 and wz == 0.0
+        if p.feedforward:
+            # Velocity of the desired CoM, c_d = hands - offset (cos, sin)(yaw):
+            # c_d' = v_hands - offset * yaw' (-sin, cos)(yaw), in the robot frame, saturated.
+            hvx, hvy, hwz = hands_velocity
+            dvx = hvx + p.hands_offset_m * hwz * math.sin(hyaw)
+            dvy = hvy - p.hands_offset_m * hwz * math.cos(hyaw)
+            limit, yaw_limit = p.max_feedforward_velocity_m_s, p.max_feedforward_yaw_rate_rad_s
+            ff = (
+                _clamp(c * dvx + s * dvy, limit),
+                _clamp(-s * dvx + c * dvy, limit),
+                _clamp(hwz, yaw_limit),
+            )
+            self.feedforward_local = ff
+            vx, vy, wz = vx + ff[0], vy + ff[1], wz + ff[2]
         if walking_state.is_walking:
             self._cycle_sum += ey * dt
             self._cycle_time += dt
@@ -88,8 +131,33 @@ class BodyFollowsHandsRegulator:
                 self.lateral_integral_m_s = min(max(integral, -limit), limit)
                 self._cycle_sum = 0.0
                 self._cycle_time = 0.0
-        elif vx == 0.0 and vy == 0.0 and wz == 0.0:
+        elif inside_dead_zones:
             self.lateral_integral_m_s = 0.0
             self._cycle_sum = 0.0
             self._cycle_time = 0.0
         return (vx, vy + self.lateral_integral_m_s, wz)
+
+    def _hands_velocity_world(
+        self,
+        hands: tuple[float, float, float],
+        dt: float,
+        given: tuple[float, float, float] | None,
+    ) -> tuple[float, float, float]:
+        """The hands' velocity: the given one, or a low-passed finite difference."""
+        last, self._last_hands = self._last_hands, hands
+        if given is not None:
+            self._hands_velocity = (float(given[0]), float(given[1]), float(given[2]))
+            return self._hands_velocity
+        if last is None or dt <= 0.0:
+            return self._hands_velocity
+        raw = (
+            (hands[0] - last[0]) / dt,
+            (hands[1] - last[1]) / dt,
+            _wrap(hands[2] - last[2]) / dt,
+        )
+        tau = self.params.feedforward_time_constant_s
+        k = dt / (tau + dt)
+        self._hands_velocity = tuple(  # type: ignore[assignment]
+            v + k * (r - v) for v, r in zip(self._hands_velocity, raw, strict=True)
+        )
+        return self._hands_velocity

@@ -29,3 +29,20 @@ class BodyFollowsHandsParameters(Parameters):
     lateral_integral_limit_m_s: float = param(
         0.05, "m/s", "bound of the lateral integral term (anti wind-up)", ge=0
     )
+    feedforward: bool = param(
+        True,
+        "-",
+        "add the velocity of the desired CoM pose (from the hands' velocity) to the output",
+    )
+    feedforward_time_constant_s: float = param(
+        0.1,
+        "s",
+        "low-pass on the hands' velocity when it is estimated from successive poses",
+        ge=0,
+    )
+    max_feedforward_velocity_m_s: float = param(
+        0.4, "m/s", "saturation of the feed-forward on each horizontal axis", ge=0
+    )
+    max_feedforward_yaw_rate_rad_s: float = param(
+        0.5, "rad/s", "saturation of the feed-forward yaw rate", ge=0
+    )

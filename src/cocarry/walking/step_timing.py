@@ -44,6 +44,7 @@ TRANSITIONS: tuple[tuple[TimingPhase, str, TimingPhase, bool], ...] = (
     (TimingPhase.STARTING, "walk", TimingPhase.SWING, False),
     (TimingPhase.STARTING, "stop", TimingPhase.STANDING, True),
     (TimingPhase.STARTING, "stop_ready", TimingPhase.STANDING, True),
+    (TimingPhase.STARTING, "stop_deferred", TimingPhase.SWING, False),
     (TimingPhase.SWING, "walk", TimingPhase.TRANSFER, False),
     (TimingPhase.SWING, "stop", TimingPhase.TRANSFER, False),
     (TimingPhase.SWING, "stop_ready", TimingPhase.TRANSFER, False),
@@ -71,6 +72,9 @@ class TimingState:
             support foot while starting; unused while standing.
         step_index: Number of landings since the start.
         stop_ready: A stop was requested while the last swing's landing was still free.
+        closing_step_min: The closing swing of a stop may not begin before this step index
+            (0: as soon as possible; a start is aborted only at 0). The generator raises it
+            when the earliest stop is infeasible, so that the robot takes more free steps.
     """
 
     phase: TimingPhase = TimingPhase.STANDING
@@ -78,6 +82,19 @@ class TimingState:
     support_side: FootSide = FootSide.RIGHT
     step_index: int = 0
     stop_ready: bool = False
+    closing_step_min: int = 0
+
+    @property
+    def closing_index(self) -> int:
+        """Step index of the closing swing if a stop were requested now."""
+        if self.phase is TimingPhase.SWING:
+            return self.step_index + 1
+        return self.step_index
+
+    @property
+    def may_close(self) -> bool:
+        """A stop requested now may close at the earliest step."""
+        return self.closing_index >= self.closing_step_min
 
     @property
     def is_swing(self) -> bool:
@@ -114,7 +131,11 @@ class StepTiming:
         """The machine's event for a request in ``state``."""
         if walking_requested:
             return "walk"
-        return "stop_ready" if state is not None and state.stop_ready else "stop"
+        if state is None:
+            return "stop"
+        if state.phase is TimingPhase.STARTING and not state.may_close:
+            return "stop_deferred"
+        return "stop_ready" if state.stop_ready and state.may_close else "stop"
 
     def on_request(
         self, state: TimingState, walking_requested: bool, first_support: FootSide
@@ -129,13 +150,20 @@ class StepTiming:
         target = _IMMEDIATE.get((state.phase, self.event(walking_requested, state)))
         if target is not None:
             side = first_support if target is TimingPhase.STARTING else state.support_side
-            state = TimingState(target, self._durations[target], side, state.step_index)
+            state = TimingState(
+                target,
+                self._durations[target],
+                side,
+                state.step_index,
+                closing_step_min=state.closing_step_min,
+            )
         if walking_requested:
             ready = False
         elif state.phase is TimingPhase.SWING:
             ready = state.stop_ready or state.samples_left > self.params.freeze_samples
         else:
             ready = state.stop_ready
+        ready = ready and state.may_close
         return state if ready == state.stop_ready else replace(state, stop_ready=ready)
 
     def following(self, state: TimingState, walking_requested: bool) -> TimingState:
@@ -151,7 +179,9 @@ class StepTiming:
             # Touchdown of the swing foot: it becomes the new support.
             side, index = side.other, index + 1
         ready = state.stop_ready and target is TimingPhase.TRANSFER
-        return TimingState(target, self._durations[target], side, index, ready)
+        return TimingState(
+            target, self._durations[target], side, index, ready, state.closing_step_min
+        )
 
     def preview(
         self,

@@ -9,8 +9,12 @@ other foot) shares its parent's variable with a constant offset, which keeps the
 The ZMP polygon at the predicted instant ``t_k`` (k = 1..N) is that of the feet in contact both
 in the sample interval before and after ``t_k``. A foot is a rectangle shrunk by the security
 margins. Two feet side by side (standing, starting, the final double support of a stop) give
-the rectangle between them; the short double support of walking happens between two instants,
-the ZMP leaving the old foot at the first and reaching the new one at the second.
+the rectangle between them. Inside the double support that ends a walking step, the ZMP lies in
+a box that slides from the old support foot to the new one: its centre is
+``(1 - s) p_old + s p_new`` (``s`` the elapsed fraction of the double support) and it is the
+intersection of the two foot rectangles, each in its own frame, centred there. The box is in
+the convex hull of the two feet for any foot positions (``A n B`` is in ``(1 - s) A + s B`` for
+convex A, B that contain their centre), and it stays linear in the footstep variables.
 """
 
 from __future__ import annotations
@@ -98,10 +102,14 @@ class SupportPreview:
         foothold_var: (F,) footstep variable of each foothold, -1 if known.
         foothold_offset: (F, 2) constant part of each foothold position [m].
         foothold_yaw: (F,) yaw of each foothold [rad].
-        centre_var: (N,) footstep variable of each instant's polygon centre, -1 if known.
+        centre_weight: (N, m) weight of each footstep variable in each instant's polygon
+            centre (1 for a single foot, ``1 - s`` and ``s`` inside a double support).
         centre_offset: (N, 2) constant part of each instant's polygon centre [m].
         polygon_yaw: (N,) yaw of each instant's polygon [rad].
         half_extent: (N, 2) half length and half width of each polygon, margins taken [m].
+        extra_instant: (E,) instants (0-based) whose polygon is also bounded in a second frame:
+            the sliding box of a double support between feet of different yaws.
+        extra_yaw: (E,) yaw of that second frame [rad].
         variable_landings: Landing index of each footstep variable.
         kinematic_pairs: (landing var, parent foothold id) of each free landing.
         support_foothold: (N,) the foothold each instant's polygon is attached to.
@@ -109,6 +117,11 @@ class SupportPreview:
             of the last instant near the centre of the last polygon, so that the robot stops.
         terminal_side: Lateral sign (+1 left, -1 right) of the support foot at t_N, 0 for two
             feet.
+        terminal_weight: (m,) footstep weights of the centre of the foot the capture point
+            bound of t_N refers to (the last polygon, or the new foot inside a double support).
+        terminal_offset: (2,) constant part of that centre [m].
+        terminal_yaw: Yaw of that foot or polygon [rad].
+        terminal_half: (2,) half extents of that foot or polygon [m].
     """
 
     states: tuple[TimingState, ...]
@@ -116,13 +129,19 @@ class SupportPreview:
     foothold_var: IntArray
     foothold_offset: FloatArray
     foothold_yaw: FloatArray
-    centre_var: IntArray
+    centre_weight: FloatArray
     centre_offset: FloatArray
     polygon_yaw: FloatArray
     half_extent: FloatArray
+    extra_instant: IntArray
+    extra_yaw: FloatArray
     variable_landings: tuple[int, ...]
     kinematic_pairs: tuple[tuple[int, int], ...]
     support_foothold: IntArray
+    terminal_weight: FloatArray
+    terminal_offset: FloatArray
+    terminal_yaw: float
+    terminal_half: FloatArray
     terminal_capture: bool = False
     terminal_side: float = 0.0
 
@@ -185,15 +204,32 @@ class SupportPreview:
 
         support = np.empty(N, dtype=np.int64)
         pair_partner = np.full(N, -1, dtype=np.int64)
+        # Inside a walking double support: the old foot and the fraction s of the transfer.
+        sliding_from = np.full(N, -1, dtype=np.int64)
+        sliding_s = np.zeros(N)
+        n_ds = params.double_support_samples
         for k in range(1, N + 1):
+            before, after = states[k - 1], states[k]
             both = [f for f in contacts[k - 1] if f in contacts[k]]
             if len(both) == 1:
                 support[k - 1] = both[0]
-            elif states[k - 1].phase in _STANCE and states[k].phase in _STANCE:
+            elif before.phase in _STANCE and after.phase in _STANCE:
                 support[k - 1], pair_partner[k - 1] = both[0], both[1]
+            elif (
+                before.phase is TimingPhase.TRANSFER
+                and after.phase is TimingPhase.TRANSFER
+                and before.step_index == after.step_index
+            ):
+                old_foot, new_foot = contacts[k - 1]
+                support[k - 1], sliding_from[k - 1] = new_foot, old_foot
+                sliding_s[k - 1] = (n_ds - before.samples_left + 1) / n_ds
             else:
                 support[k - 1] = max(both)
-        used = {source[int(f)] for f in support} | {source[int(f)] for f in pair_partner if f >= 0}
+        used = (
+            {source[int(f)] for f in support}
+            | {source[int(f)] for f in pair_partner if f >= 0}
+            | {source[int(f)] for f in sliding_from if f >= 0}
+        )
         for j in reversed(range(len(landings))):
             # The parent of a referenced landing carries its kinematic constraint.
             if 2 + j in used or (landings[j].closing and source[2 + j] in used):
@@ -228,7 +264,12 @@ class SupportPreview:
 
         hx = params.foot_length_m / 2 - params.zmp_margin_x_m
         hy = params.foot_width_m / 2 - params.zmp_margin_y_m
-        centre_var = fh_var[support].copy()
+        m = len(variable_landings)
+        weight = np.zeros((N, m))
+        for k in range(N):
+            var = fh_var[support[k]]
+            if var >= 0:
+                weight[k, var] = 1.0
         centre_offset = offset[support].copy()
         polygon_yaw = yaw[support].copy()
         half = np.tile([hx, hy], (N, 1))
@@ -240,6 +281,34 @@ class SupportPreview:
             polygon_yaw[k] = mean_yaw
             half[k, 0] = max(hx - abs(delta[0]) / 2, 0.0)
             half[k, 1] = hy + abs(delta[1]) / 2
+        extra_instant: list[int] = []
+        extra_yaw: list[float] = []
+        for k in np.flatnonzero(sliding_from >= 0).tolist():
+            # Sliding box of a double support: centre (1 - s) p_old + s p_new, bounded in the
+            # frames of both feet.
+            new_foot, old_foot, frac = int(support[k]), int(sliding_from[k]), sliding_s[k]
+            centre_offset[k] = (1 - frac) * offset[old_foot] + frac * offset[new_foot]
+            weight[k] *= frac
+            var = fh_var[old_foot]
+            if var >= 0:
+                weight[k, var] += 1 - frac
+            polygon_yaw[k] = yaw[new_foot]
+            if abs(yaw[old_foot] - yaw[new_foot]) > 1e-9:
+                extra_instant.append(k)
+                extra_yaw.append(float(yaw[old_foot]))
+        last = N - 1
+        terminal_weight = weight[last].copy()
+        terminal_offset = centre_offset[last].copy()
+        terminal_yaw = float(polygon_yaw[last])
+        if sliding_from[last] >= 0:
+            # The capture point bound refers to the new support foot.
+            foot = int(support[last])
+            terminal_weight[:] = 0.0
+            if fh_var[foot] >= 0:
+                terminal_weight[fh_var[foot]] = 1.0
+            terminal_offset = offset[foot].copy()
+            terminal_yaw = float(yaw[foot])
+        terminal_half = half[last].copy()
 
         pairs = tuple((int(fh_var[2 + j]), landings[j].parent) for j in variable_landings)
         return cls(
@@ -248,13 +317,19 @@ class SupportPreview:
             foothold_var=fh_var,
             foothold_offset=offset,
             foothold_yaw=yaw,
-            centre_var=centre_var,
+            centre_weight=weight,
             centre_offset=centre_offset,
             polygon_yaw=polygon_yaw,
             half_extent=half,
+            extra_instant=np.array(extra_instant, dtype=np.int64),
+            extra_yaw=np.array(extra_yaw, dtype=float),
             variable_landings=tuple(variable_landings),
             kinematic_pairs=pairs,
             support_foothold=support,
+            terminal_weight=terminal_weight,
+            terminal_offset=terminal_offset,
+            terminal_yaw=terminal_yaw,
+            terminal_half=terminal_half,
             terminal_capture=bool(pair_partner[N - 1] >= 0),
             terminal_side=0.0 if pair_partner[N - 1] >= 0 else side_of(int(support[N - 1])),
         )

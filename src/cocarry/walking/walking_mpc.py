@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 
@@ -10,11 +11,14 @@ from numpy.typing import NDArray
 
 from cocarry.walking.lipm import LinearInvertedPendulum
 from cocarry.walking.qp_solver import QPSolver, make_qp_solver
+from cocarry.walking.step_timing import TimingPhase
 from cocarry.walking.support_phase import FootSide
 from cocarry.walking.support_preview import SupportPreview
 from cocarry.walking.walking_parameters import WalkingParameters
 
 FloatArray = NDArray[np.float64]
+
+_STANDING_PHASES = (TimingPhase.STANDING, TimingPhase.STARTING)
 
 
 @dataclass(frozen=True)
@@ -91,16 +95,32 @@ class WalkingMPC:
         span = N * params.sampling_period_s
         self._mean_row = self.Ppu[-1] / span
         self._mean_state = (self.Pps[-1] - np.array([1.0, 0.0, 0.0])) / span
-        am = params.mean_velocity_weight
-        self._Qjj = self._Qjj + am * np.outer(self._mean_row, self._mean_row)
-        self._Gm = am * self._mean_row
+        # The weight is high in steady walking only: in a start or a stop the horizon is not
+        # a stride of the new gait, and a strong pull on the mean makes starts so brisk that
+        # an early stop can no longer be caught.
+        mean_outer = np.outer(self._mean_row, self._mean_row)
+        self._mean_weight = {
+            True: params.mean_velocity_weight,
+            False: params.transient_mean_velocity_weight,
+        }
+        self._Qmean = {k: w * mean_outer for k, w in self._mean_weight.items()}
         self._Gv = a * self.Pvu.T
         self._Gz = c * self.Pzu.T
         # Capture point of the last instant, xi = c + c_d / omega (Englsberger's DCM).
         omega = self.lipm.omega_rad_s
         self._xi_s = self.Pps[-1] + self.Pvs[-1] / omega
         self._xi_u = self.Ppu[-1] + self.Pvu[-1] / omega
-        self._hessians: dict[tuple[int, ...], tuple[FloatArray, FloatArray]] = {}
+        # Not in Herdt 2010: in steady walking the horizon ends one stride later in the same
+        # phase of the gait, so the CoM velocity and acceleration at t_N should be those of
+        # now (rotated by the previewed turn). Without this term, the MPC promises motion at
+        # the end of the horizon that it never carries out (sideways walking lagged by 30 %).
+        self._Pas, self._Pau = P["acceleration"]
+        ap = params.periodicity_weight
+        w2 = 1.0 / self.lipm.omega_rad_s**2
+        self._Qper = ap * (
+            np.outer(self.Pvu[-1], self.Pvu[-1]) + w2 * np.outer(self._Pau[-1], self._Pau[-1])
+        )
+        self._hessians: dict[tuple[object, ...], tuple[FloatArray, FloatArray]] = {}
         self._previous_jerk: FloatArray | None = None
         self._previous_steps: dict[int, tuple[float, float]] = {}
 
@@ -109,23 +129,36 @@ class WalkingMPC:
         self._previous_jerk = None
         self._previous_steps = {}
 
+    def is_periodic(self, preview: SupportPreview) -> bool:
+        """True if the horizon ends in the same gait phase as it starts (steady walking)."""
+        first, last = preview.states[0], preview.states[-1]
+        return (
+            first.phase is last.phase
+            and first.samples_left == last.samples_left
+            and first.support_side is last.support_side
+            and first.phase not in _STANDING_PHASES
+            and self.params.periodicity_weight > 0
+        )
+
     def _hessian(self, preview: SupportPreview) -> tuple[FloatArray, FloatArray]:
-        key = (preview.n_footsteps, *preview.centre_var.tolist())
+        periodic = self.is_periodic(preview)
+        key = (preview.n_footsteps, periodic, preview.centre_weight.tobytes())
         cached = self._hessians.get(key)
         if cached is not None:
             return cached
         N, m, c = self.N, preview.n_footsteps, self.params.zmp_centring_weight
-        V = np.zeros((N, m))
-        rows = np.flatnonzero(preview.centre_var >= 0)
-        V[rows, preview.centre_var[rows]] = 1.0
+        V = np.array(preview.centre_weight, dtype=float)
         n = 2 * N + 2 * m
         H = np.zeros((n, n))
         Qjf = -c * self.Pzu.T @ V
         Qff = c * V.T @ V
+        Qjj = self._Qjj + self._Qmean[periodic]
+        if periodic:
+            Qjj = Qjj + self._Qper
         for axis in range(2):
             j = slice(axis * N, (axis + 1) * N)
             f = slice(2 * N + axis * m, 2 * N + (axis + 1) * m)
-            H[j, j] = self._Qjj
+            H[j, j] = Qjj
             H[j, f] = Qjf
             H[f, j] = Qjf.T
             H[f, f] = Qff
@@ -159,53 +192,82 @@ class WalkingMPC:
         ex = self.Pzs @ com_x - preview.centre_offset[:, 0]
         ey = self.Pzs @ com_y - preview.centre_offset[:, 1]
         g = np.empty(n)
+        periodic = self.is_periodic(preview)
+        Gm = self._mean_weight[periodic] * self._mean_row
         mean_ref = reference_velocity_world.mean(axis=0)
         g[:N] = (
             self._Gv @ (self.Pvs @ com_x - reference_velocity_world[:, 0])
             + self._Gz @ ex
-            + self._Gm * (self._mean_state @ com_x - mean_ref[0])
+            + Gm * (self._mean_state @ com_x - mean_ref[0])
         )
         g[N : 2 * N] = (
             self._Gv @ (self.Pvs @ com_y - reference_velocity_world[:, 1])
             + self._Gz @ ey
-            + self._Gm * (self._mean_state @ com_y - mean_ref[1])
+            + Gm * (self._mean_state @ com_y - mean_ref[1])
         )
+        if periodic:
+            ap = p.periodicity_weight
+            w2 = 1.0 / self.lipm.omega_rad_s**2
+            turn = float(
+                np.arctan2(reference_velocity_world[-1, 1], reference_velocity_world[-1, 0])
+            )
+            turn -= float(
+                np.arctan2(reference_velocity_world[0, 1], reference_velocity_world[0, 0])
+            )
+            cr, sr = math.cos(turn), math.sin(turn)
+            v0 = np.array([com_x[1], com_y[1]])
+            a0 = np.array([com_x[2], com_y[2]])
+            v_target = (cr * v0[0] - sr * v0[1], sr * v0[0] + cr * v0[1])
+            a_target = (cr * a0[0] - sr * a0[1], sr * a0[0] + cr * a0[1])
+            for axis, com in enumerate((com_x, com_y)):
+                j = slice(axis * N, (axis + 1) * N)
+                g[j] += ap * self.Pvu[-1] * (self.Pvs[-1] @ com - v_target[axis])
+                g[j] += ap * w2 * self._Pau[-1] * (self._Pas[-1] @ com - a_target[axis])
         cV = -p.zmp_centring_weight * V.T
         g[2 * N : 2 * N + m] = cV @ ex
         g[2 * N + m :] = cV @ ey
 
         n_kin = len(preview.kinematic_pairs)
         n_cap = 2
-        n_rows = 2 * N + 2 * n_kin + n_cap
+        # Each ZMP row pair bounds the ZMP of one instant in one frame: every instant in its
+        # polygon's frame, then the sliding double-support boxes in the old foot's frame.
+        inst = np.concatenate([np.arange(N), preview.extra_instant])
+        yaws = np.concatenate([preview.polygon_yaw, preview.extra_yaw])
+        half = preview.half_extent[inst]
+        n_z = len(inst)
+        n_rows = 2 * n_z + 2 * n_kin + n_cap
         A = np.zeros((n_rows, n))
         lower = np.empty(n_rows)
         upper = np.empty(n_rows)
-        C = np.cos(preview.polygon_yaw)[:, None]
-        S = np.sin(preview.polygon_yaw)[:, None]
+        C = np.cos(yaws)[:, None]
+        S = np.sin(yaws)[:, None]
         # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
         # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk.
-        CP, SP, CV, SV = C * Pzu, S * Pzu, C * V, S * V
+        Pz, Vz = Pzu[inst], V[inst]
+        CP, SP, CV, SV = C * Pz, S * Pz, C * Vz, S * Vz
         fx, fy = slice(2 * N, 2 * N + m), slice(2 * N + m, n)
-        A[:N, :N] = CP
-        A[:N, N : 2 * N] = SP
-        A[:N, fx] = -CV
-        A[:N, fy] = -SV
-        A[N : 2 * N, :N] = -SP
-        A[N : 2 * N, N : 2 * N] = CP
-        A[N : 2 * N, fx] = SV
-        A[N : 2 * N, fy] = -CV
+        u_rows, v_rows = slice(0, n_z), slice(n_z, 2 * n_z)
+        A[u_rows, :N] = CP
+        A[u_rows, N : 2 * N] = SP
+        A[u_rows, fx] = -CV
+        A[u_rows, fy] = -SV
+        A[v_rows, :N] = -SP
+        A[v_rows, N : 2 * N] = CP
+        A[v_rows, fx] = SV
+        A[v_rows, fy] = -CV
         c, s = C[:, 0], S[:, 0]
-        const_u = c * ex + s * ey
-        const_v = c * ey - s * ex
-        hx, hy = preview.half_extent[:, 0], preview.half_extent[:, 1]
-        lower[:N] = -hx - const_u
-        upper[:N] = hx - const_u
-        lower[N : 2 * N] = -hy - const_v
-        upper[N : 2 * N] = hy - const_v
+        exi, eyi = ex[inst], ey[inst]
+        const_u = c * exi + s * eyi
+        const_v = c * eyi - s * exi
+        hx, hy = half[:, 0], half[:, 1]
+        lower[u_rows] = -hx - const_u
+        upper[u_rows] = hx - const_u
+        lower[v_rows] = -hy - const_v
+        upper[v_rows] = hy - const_v
 
         # Herdt 2010, Sec. III (footstep constraints): each landing inside the kinematic
         # polygon of the previous foot, in that foot's frame.
-        row = 2 * N
+        row = 2 * n_z
         for var, parent in preview.kinematic_pairs:
             landing = preview.landings[preview.variable_landings[var]]
             yaw = preview.foothold_yaw[parent]
@@ -239,8 +301,7 @@ class WalkingMPC:
         # (Herdt's cost alone may stop the CoM on an edge). Otherwise the next step must be
         # able to catch xi: it may not pass the outer edge of the support foot (the other
         # foot cannot land beyond it) and stays within the reach of a step.
-        k = N - 1
-        hxk, hyk = float(hx[k]), float(hy[k])
+        hxk, hyk = (float(v) for v in preview.terminal_half)
         if preview.terminal_capture:
             rx = min(hxk, p.stop_capture_half_extent_m)
             ry = min(hyk, p.stop_capture_half_extent_m)
@@ -249,19 +310,18 @@ class WalkingMPC:
             bx = (-p.step_backward_max_m - hxk, p.step_forward_max_m + hxk)
             reach = p.step_lateral_max_m + hyk
             by = (-reach, hyk) if preview.terminal_side > 0 else (-hyk, reach)
-        cN, sN = float(c[k]), float(s[k])
-        ux = self._xi_s @ com_x - preview.centre_offset[k, 0]
-        uy = self._xi_s @ com_y - preview.centre_offset[k, 1]
+        cN, sN = math.cos(preview.terminal_yaw), math.sin(preview.terminal_yaw)
+        ux = self._xi_s @ com_x - preview.terminal_offset[0]
+        uy = self._xi_s @ com_y - preview.terminal_offset[1]
         A[row, :N] = cN * self._xi_u
         A[row, N : 2 * N] = sN * self._xi_u
         A[row + 1, :N] = -sN * self._xi_u
         A[row + 1, N : 2 * N] = cN * self._xi_u
-        var = int(preview.centre_var[k])
-        if var >= 0:
-            A[row, 2 * N + var] = -cN
-            A[row, 2 * N + m + var] = -sN
-            A[row + 1, 2 * N + var] = sN
-            A[row + 1, 2 * N + m + var] = -cN
+        w = preview.terminal_weight
+        A[row, fx] = -cN * w
+        A[row, fy] = -sN * w
+        A[row + 1, fx] = sN * w
+        A[row + 1, fy] = -cN * w
         cu, cv = cN * ux + sN * uy, cN * uy - sN * ux
         lower[row], upper[row] = bx[0] - cu, bx[1] - cu
         lower[row + 1], upper[row + 1] = by[0] - cv, by[1] - cv

@@ -31,9 +31,22 @@ class WalkingParameters(Parameters):
     # Cost weights.
     velocity_weight: float = param(1.0, "-", "weight of the CoM velocity tracking error", ge=0)
     mean_velocity_weight: float = param(
+        100.0,
+        "-",
+        "weight of the error of the mean CoM velocity over the horizon (one stride), "
+        "in steady walking",
+        ge=0,
+    )
+    transient_mean_velocity_weight: float = param(
         10.0,
         "-",
-        "weight of the error of the mean CoM velocity over the horizon (one stride)",
+        "weight of the same error while starting, stopping or standing",
+        ge=0,
+    )
+    periodicity_weight: float = param(
+        10.0,
+        "-",
+        "weight of the CoM velocity and acceleration at t_N differing from now, in steady walking",
         ge=0,
     )
     jerk_weight: float = param(1e-5, "-", "weight of the CoM jerk", gt=0)
@@ -43,7 +56,7 @@ class WalkingParameters(Parameters):
     # Step timing.
     step_duration_s: float = param(0.8, "s", "duration of one step, double support included", gt=0)
     double_support_duration_s: float = param(
-        0.1, "s", "double support at the end of each step", gt=0
+        0.2, "s", "double support at the end of each step", gt=0
     )
     start_double_support_s: float = param(
         0.4, "s", "double support before the first lift-off when walking starts", gt=0
@@ -73,7 +86,7 @@ class WalkingParameters(Parameters):
     step_forward_max_m: float = param(0.45, "m", "longest step forward", gt=0)
     step_backward_max_m: float = param(0.3, "m", "longest step backward", gt=0)
     step_lateral_min_m: float = param(0.18, "m", "narrowest lateral distance between feet", gt=0)
-    step_lateral_max_m: float = param(0.45, "m", "widest lateral distance between feet", gt=0)
+    step_lateral_max_m: float = param(0.55, "m", "widest lateral distance between feet", gt=0)
     # Foot orientation.
     max_relative_yaw_rad: float = param(0.45, "rad", "largest yaw between the two feet", gt=0)
     max_foot_yaw_rate_rad_s: float = param(

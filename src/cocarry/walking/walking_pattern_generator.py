@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import math
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,6 +29,8 @@ FloatArray = NDArray[np.float64]
 
 #: Triple pole [1/s] of the emergency CoM regulator used once a stored plan is exhausted.
 _EMERGENCY_POLE = 3.0
+#: How many steps a stop may be deferred when the earliest one is infeasible.
+_STOP_DEFERRALS = 2
 
 
 def _rotate(yaw: float, x: float, y: float) -> tuple[float, float]:
@@ -104,6 +107,7 @@ class WalkingPatternGenerator:
         self._plan_jerk: FloatArray | None = None
         self._plan_index = 0
         self._plan_steps: dict[int, FloatArray] = {}
+        self._plan_states: tuple[TimingState, ...] = ()
         self._footsteps: tuple[Footstep, ...] = ()
         self._last: MPCSolution | None = None
         #: Support geometry of the last solve (for inspection and tests).
@@ -171,7 +175,8 @@ class WalkingPatternGenerator:
         lateral = reference[1] if abs(reference[1]) > thr else reference[2]
         return FootSide.LEFT if lateral < -thr else FootSide.RIGHT
 
-    def _advance_timing(self, walking: bool, reference: tuple[float, float, float]) -> None:
+    def _following(self, walking: bool) -> TimingState:
+        """The next interval before the request's immediate transitions; applies touchdowns."""
         old = self.timing_state
         new = self.timing.following(old, walking) if self._started else old
         self._started = True
@@ -180,6 +185,16 @@ class WalkingPatternGenerator:
             side = old.support_side.other
             tx, ty, tyaw = self.swing_target
             self.feet[side] = np.array([tx, ty, 0.0, tyaw])
+        return new
+
+    def _enter(
+        self,
+        old: TimingState,
+        new: TimingState,
+        walking: bool,
+        reference: tuple[float, float, float],
+    ) -> None:
+        """Apply the request to ``new`` and make it the current interval (lift-off included)."""
         new = self.timing.on_request(new, walking, self._first_support(reference))
         if new.is_swing and (not old.is_swing or new.step_index != old.step_index):
             side = new.support_side.other
@@ -203,29 +218,67 @@ class WalkingPatternGenerator:
 
     def _sample(self, reference: tuple[float, float, float]) -> None:
         walking = self._walking_requested(reference)
-        self._advance_timing(walking, reference)
-        try:
-            solution, preview = self._solve(walking, reference)
-        except CocarryError as exc:
-            status = str(exc)
-        else:
-            status = solution.status
-            if solution.success:
-                self._accept(solution, preview)
-                if self.safe_stop and self.timing_state.phase is TimingPhase.STANDING:
-                    self.safe_stop = False
-                    logger.warning("walking MPC recovered: standing, references accepted again")
-                return
+        old = self.timing_state
+        self._enter(old, self._following(walking), walking, reference)
+        for attempt in range(1 + _STOP_DEFERRALS):
+            try:
+                solution, preview = self._solve(walking, reference)
+            except CocarryError as exc:
+                status, preview_or_none = str(exc), None
+            else:
+                status, preview_or_none = solution.status, preview
+                if solution.success:
+                    if attempt:
+                        logger.info("stop deferred by %d step(s): earlier was infeasible", attempt)
+                    self._accept(solution, preview)
+                    if self.safe_stop and self.timing_state.phase is TimingPhase.STANDING:
+                        self.safe_stop = False
+                        logger.warning("walking MPC recovered: standing, references accepted again")
+                    return
+            # A stop that cannot be made at the earliest step may be made one step later.
+            closing = None if walking else self._closing_index(old, preview_or_none)
+            if closing is None or attempt == _STOP_DEFERRALS:
+                break
+            deferred = replace(old, closing_step_min=closing + 1)
+            self.timing_state = deferred
+            self._enter(deferred, self.timing.following(deferred, walking), walking, reference)
         self.failures += 1
         self._last_status = f"failed: {status}"
         if not self.safe_stop:
             logger.error("walking MPC failed (%s): keeping the last plan, stopping", status)
         self.safe_stop = True
         self._plan_index += 1
-        if self._plan_jerk is not None and self._plan_index < len(self._plan_jerk):
-            self.jerk = self._plan_jerk[self._plan_index].copy()
+        plan = self._plan_jerk
+        if plan is not None and self._plan_matches_timing():
+            self.jerk = plan[self._plan_index].copy()
         else:
+            # The stored plan was made for other contacts (or is used up): replaying it would
+            # carry the CoM away from the feet.
             self.jerk = self._emergency_jerk()
+
+    def _closing_index(self, old: TimingState, preview: SupportPreview | None) -> int | None:
+        """Step index at which a failed stop preview closes, None if it is not a stop."""
+        if old.phase is TimingPhase.STARTING and self.timing_state.phase is TimingPhase.STANDING:
+            return old.step_index  # an aborted start
+        states = preview.states if preview is not None else (self.timing_state,)
+        for state in states:
+            if state.phase is TimingPhase.CLOSING_SWING:
+                return state.step_index
+        return None
+
+    def _plan_matches_timing(self) -> bool:
+        """The stored plan is still valid: some left, made for the current contacts."""
+        if self._plan_jerk is None or self._plan_index >= len(self._plan_jerk):
+            return False
+        if self._plan_index >= len(self._plan_states):
+            return False
+        planned, now = self._plan_states[self._plan_index], self.timing_state
+        return (
+            planned.phase is now.phase
+            and planned.samples_left == now.samples_left
+            and planned.support_side is now.support_side
+            and planned.step_index == now.step_index
+        )
 
     def _solve(
         self, walking: bool, reference: tuple[float, float, float]
@@ -285,6 +338,7 @@ class WalkingPatternGenerator:
         p = self.params
         self._last_status = solution.status
         self._plan_jerk = solution.jerk.copy()
+        self._plan_states = preview.states
         self._plan_index = 0
         self.jerk = solution.jerk[0].copy()
         first = preview.states[0].step_index + 1

@@ -55,11 +55,8 @@ class TemplateTrajectory:
         self.template = np.asarray(template, dtype=float)
         previous = self.sample
         dt = self.period_s
-        f = self.filter
-        v_local = f.step(self.template)
-        vf, vl, w = float(v_local[0]), float(v_local[1]), float(v_local[2])
         # The filter's output is Vd_l; its rate is the local acceleration of Xd.
-        af, al, aw = (float(a) for a in f.rate)
+        (vf, vl, w), (af, al, aw) = self.filter.step_values(self.template.tolist())
         # Heading first (trapezoid), then the position with the velocity rotated at the new
         # heading; scalar code, as this runs at control rate on three numbers.
         px, py, pz, yaw0 = previous.position.tolist()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -62,22 +63,46 @@ class CriticallyDampedFilter:
         self._phi = decay * np.array([[1.0 + wt, period_s], [-omega * omega * period_s, 1.0 - wt]])
         self._p00, self._p01 = float(self._phi[0, 0]), float(self._phi[0, 1])
         self._p10, self._p11 = float(self._phi[1, 0]), float(self._phi[1, 1])
-        self.output = np.zeros(channels)
-        self.rate = np.zeros(channels)
+        # The state is kept as plain floats: a handful of channels at control rate.
+        self._y = [0.0] * channels
+        self._dy = [0.0] * channels
+
+    @property
+    def output(self) -> Vector:
+        """y, per channel."""
+        return np.array(self._y)
+
+    @property
+    def rate(self) -> Vector:
+        """dy/dt, per channel."""
+        return np.array(self._dy)
 
     def reset(self, output: Vector, rate: Vector | None = None) -> None:
-        self.output = np.array(output, dtype=float)
-        self.rate = np.zeros_like(self.output) if rate is None else np.array(rate, dtype=float)
+        self._y = [float(v) for v in output]
+        self._dy = [0.0] * len(self._y) if rate is None else [float(v) for v in rate]
 
     def acceleration(self, command: Vector) -> Vector:
         """d^2y/dt^2 at the current state for the held ``command``."""
         w = self.omega
-        return w * w * (command - self.output) - 2.0 * w * self.rate
+        return np.array(
+            [
+                w * w * (u - y) - 2.0 * w * dy
+                for u, y, dy in zip(command, self._y, self._dy, strict=True)
+            ]
+        )
+
+    def step_values(self, command: Sequence[float]) -> tuple[list[float], list[float]]:
+        """Advance one period with ``command`` held; return (y, dy/dt) as lists."""
+        p00, p01, p10, p11 = self._p00, self._p01, self._p10, self._p11
+        y_new = []
+        dy_new = []
+        for u, y, dy in zip(command, self._y, self._dy, strict=True):
+            e = y - u
+            y_new.append(u + p00 * e + p01 * dy)
+            dy_new.append(p10 * e + p11 * dy)
+        self._y, self._dy = y_new, dy_new
+        return y_new, dy_new
 
     def step(self, command: Vector) -> Vector:
         """Advance one period with ``command`` held; return the new output y."""
-        error = self.output - command
-        rate = self.rate
-        self.output = command + self._p00 * error + self._p01 * rate
-        self.rate = self._p10 * error + self._p11 * rate
-        return self.output
+        return np.array(self.step_values([float(u) for u in command])[0])

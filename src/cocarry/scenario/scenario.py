@@ -79,7 +79,11 @@ class Scenario(Parameters):
     duration_s: float = param(30.0, "s", "longest simulated time", gt=0.0, le=3600.0)
     seed: int = param(0, "-", "default seed of the run", ge=0, le=2**63 - 1)
     settle_after_goal_s: float = param(
-        2.0, "s", "the run ends this long after the goal", ge=0.0, le=60.0
+        2.0,
+        "s",
+        "the run ends once the table has stayed this long in the goal and the scripts are done",
+        ge=0.0,
+        le=60.0,
     )
     control: ControlParameters = param(ControlParameters(), "-", "the robot's control scheme")
     planner: PlannerSetup = param(PlannerSetup(), "-", "planners")

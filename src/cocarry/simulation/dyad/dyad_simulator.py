@@ -200,55 +200,53 @@ class DyadSimulator:
         f_frontal = cf * float(fu[0]) + sf * float(fu[1])
         fh_frontal = cf * float(fh[0]) + sf * float(fh[1])
         d = out.desired
-        values = np.concatenate(
-            (
-                (t,),
-                out.position,
-                out.velocity,
-                d.position,
-                d.velocity,
-                d.acceleration,
-                out.equilibrium,
-                out.force_used,
-                self.true_wrench,
-                self.partner_wrench,
-                pose,
-                grasp_pose[:2],
-                grasp_vel[:2],
-                robot_body,
-                human_body if self.partner is not None else (math.nan, math.nan),
-                out.template,
-                (
-                    v_frontal,
-                    vd_frontal,
-                    f_frontal,
-                    -self._damping_xy * v_frontal,
-                    fh_frontal,
-                    float(hit_table),
-                    float(hit_robot),
-                    float(hit_human),
-                    float(in_goal),
-                    float(out.sensor_fault),
-                    float(out.running),
-                    self.controller.mass_estimate_kg,
-                ),
-            )
+        # One flat list in the order of the log schema (cheaper than stacking arrays).
+        values = [t]
+        for part in (
+            out.position,
+            out.velocity,
+            d.position,
+            d.velocity,
+            d.acceleration,
+            out.equilibrium,
+            out.force_used,
+            self.true_wrench,
+            self.partner_wrench,
+            pose,
+            grasp_pose[:2],
+            grasp_vel[:2],
+            robot_body,
+        ):
+            values.extend(part.tolist())
+        values.extend(human_body.tolist() if self.partner is not None else (math.nan, math.nan))
+        values.extend(out.template.tolist())
+        values += (
+            v_frontal,
+            vd_frontal,
+            f_frontal,
+            -self._damping_xy * v_frontal,
+            fh_frontal,
+            float(hit_table),
+            float(hit_robot),
+            float(hit_human),
+            float(in_goal),
+            float(out.sensor_fault),
+            float(out.running),
+            self.controller.mass_estimate_kg,
         )
         texts = self._texts(t, out.primitive, out.planner, out.role)
         w = self.walking_state
         if w is not None:
-            values = np.concatenate(
-                (
-                    values,
-                    w.com_position[:2],
-                    w.com_velocity[:2],
-                    w.zmp,
-                    w.left_foot_pose,
-                    w.right_foot_pose,
-                    w.reference_velocity_local,
-                    (float(w.safe_stop),),
-                )
-            )
+            for part in (
+                w.com_position[:2],
+                w.com_velocity[:2],
+                w.zmp,
+                w.left_foot_pose,
+                w.right_foot_pose,
+            ):
+                values.extend(part.tolist())
+            values.extend(w.reference_velocity_local)
+            values.append(float(w.safe_stop))
             texts = (*texts, str(w.support_phase))
         self.recorder.append(values, texts)
         self.step_index += 1

@@ -23,18 +23,15 @@ class HandServo:
         self.acceleration = np.zeros(4)
         self._period_s = period_s
 
-    @property
-    def pose(self) -> Vector:
-        return self._filter.output
-
-    @property
-    def velocity(self) -> Vector:
-        return self._filter.rate
+        self.pose = np.array(initial_pose, dtype=float)
+        self.velocity = np.zeros(4)
 
     def step(self, command: Vector) -> Vector:
-        previous_rate = self._filter.rate
-        self._filter.step(command)
+        previous_rate = self.velocity
+        y, dy = self._filter.step_values(command.tolist())
+        self.pose = np.array(y)
+        self.velocity = np.array(dy)
         # The mean acceleration over the period (the impulse the hands deliver per period);
         # the end-of-period sample would be biased against the motion by a staircase command.
-        self.acceleration = (self._filter.rate - previous_rate) / self._period_s
-        return self._filter.output
+        self.acceleration = (self.velocity - previous_rate) / self._period_s
+        return self.pose

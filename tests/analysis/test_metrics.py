@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from cocarry.analysis import RunRecorder, gap_closed, load_log, save_log, summarize
-from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
+from cocarry.analysis.log_schema import BASE_NUMERIC_NAMES, NUMERIC_NAMES, TEXT_NAMES
 from cocarry.analysis.metrics import collision_events, interaction_force, recognition_metrics
 from cocarry.errors import LogFormatError
 
@@ -51,7 +51,7 @@ def test_gap_closed():
 def _recorder(rows=20):
     rec = RunRecorder(4)
     for k in range(rows):
-        values = np.zeros(len(NUMERIC_NAMES))
+        values = np.zeros(len(BASE_NUMERIC_NAMES))  # a host without legs
         values[0] = k * 0.005
         values[NUMERIC_NAMES.index("running")] = 1.0
         values[NUMERIC_NAMES.index("mass_estimate")] = 10.0
@@ -62,8 +62,9 @@ def _recorder(rows=20):
 def test_log_round_trip_and_schema(tmp_path):
     rec = _recorder()
     assert rec.rows == 20  # grew past its capacity
-    _values, texts = rec.row(-1)
-    assert texts == ("walk", "proactive", "follower", "walk", "leader")
+    values, texts = rec.row(-1)
+    assert texts == ("walk", "proactive", "follower", "walk", "leader", "none")
+    assert np.isnan(values[len(BASE_NUMERIC_NAMES) :]).all()  # walking columns left empty
     frame = rec.frame()
     assert list(frame.columns) == [*NUMERIC_NAMES, *TEXT_NAMES]
     save_log(frame, tmp_path / "log.parquet", {"scenario": "x", "seed": 1})
@@ -82,3 +83,13 @@ def test_not_a_log(tmp_path):
     pd.DataFrame({"a": [1]}).to_parquet(tmp_path / "y.parquet")
     with pytest.raises(LogFormatError, match="not a cocarry log"):
         load_log(tmp_path / "y.parquet")
+
+
+def test_the_log_format_doc_lists_every_column():
+    from pathlib import Path
+
+    from cocarry.analysis.log_schema import ALL_COLUMNS
+
+    doc = (Path(__file__).parents[2] / "docs" / "log_format.md").read_text()
+    missing = [c.name for c in ALL_COLUMNS if f"`{c.name}`" not in doc]
+    assert not missing, f"docs/log_format.md is stale (run `cocarry schema`): {missing}"

@@ -116,9 +116,11 @@ class DyadSession(LiveSession):
             self.device.state = joystick
         self.sim.step()
         self._row, self._texts = self._last_row()
-        self.trail.update(
-            self._value("robot_body_x"), self._value("robot_body_y"), self._value("X_yaw")
-        )
+        for side in ("left", "right"):
+            self.trail.update(
+                side,
+                [self._value(f"{side}_foot_{axis}") for axis in ("x", "y", "z", "yaw")],
+            )
 
     @property
     def time_s(self) -> float:
@@ -161,7 +163,7 @@ class DyadSession(LiveSession):
         x0, y0 = (v("X_x"), v("X_y")) if self._row is not None else initial_pose(self.scenario)[:2]
         half = 0.5 * self.scenario.table.length_m
         c, s = math.cos(yaw), math.sin(yaw)
-        primitive, planner, role, intention, human_role = self._texts
+        primitive, planner, role, intention, human_role = self._texts[:5]
         template = [v("V_frontal"), v("V_lateral"), v("V_angular")]
         belief = primitive
         if role == "follower" and self._row is not None:

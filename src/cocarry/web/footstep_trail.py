@@ -1,53 +1,39 @@
-"""Footsteps for the page's top view, placed along the robot's body path."""
+"""The robot's landed footsteps, for the page's top view, from the walking pattern generator."""
 
 from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 
 
 class FootstepTrail:
-    """Alternating left/right footprints laid where the robot's body goes (display only).
-
-    The dyad simulator moves the robot's body kinematically and has no footsteps; this trail
-    lays one each ``step_length_m`` travelled or ``step_angle_rad`` turned, at
-    ``half_width_m`` either side of the body path, so the page shows where the robot walks.
+    """Keeps the last ``history`` places where a foot landed (flat on the ground).
 
     Args:
         history: Footsteps kept.
-        step_length_m: Distance between two successive steps [m].
-        step_angle_rad: Rotation that also triggers a step [rad].
-        half_width_m: Lateral offset of a foot from the body centre [m].
+        min_move_m: A foot flat on the ground counts as a new step once it is this far from
+            its previous landing [m] (or turned by 0.02 rad).
     """
 
-    def __init__(
-        self,
-        history: int = 40,
-        step_length_m: float = 0.2,
-        step_angle_rad: float = 0.35,
-        half_width_m: float = 0.1,
-    ) -> None:
-        self.step_length_m = step_length_m
-        self.step_angle_rad = step_angle_rad
-        self.half_width_m = half_width_m
+    def __init__(self, history: int = 40, min_move_m: float = 0.01) -> None:
+        self.min_move_m = min_move_m
         self.steps: deque[tuple[float, float, float, str]] = deque(maxlen=history)
-        self._last: tuple[float, float, float] | None = None
-        self._left = True
+        self._last: dict[str, tuple[float, float, float]] = {}
 
     def reset(self) -> None:
         self.steps.clear()
-        self._last = None
+        self._last.clear()
 
-    def update(self, x: float, y: float, yaw: float) -> None:
-        """The robot's body at (x, y) [m] with heading ``yaw`` [rad]."""
-        if self._last is not None:
-            lx, ly, lyaw = self._last
-            moved = math.hypot(x - lx, y - ly)
-            if moved < self.step_length_m and abs(yaw - lyaw) < self.step_angle_rad:
-                return
-        self._last = (x, y, yaw)
-        side = 1.0 if self._left else -1.0
-        fx = x - side * self.half_width_m * math.sin(yaw)
-        fy = y + side * self.half_width_m * math.cos(yaw)
-        self.steps.append((fx, fy, yaw, "left" if self._left else "right"))
-        self._left = not self._left
+    def update(self, side: str, foot_pose: Sequence[float]) -> None:
+        """A foot's pose (x, y, z, yaw) at this tick; recorded when it has landed somewhere new."""
+        x, y, z, yaw = (float(v) for v in foot_pose)
+        if not all(math.isfinite(v) for v in (x, y, z, yaw)) or abs(z) > 1e-6:
+            return
+        last = self._last.get(side)
+        if last is not None and (
+            math.hypot(x - last[0], y - last[1]) < self.min_move_m and abs(yaw - last[2]) < 0.02
+        ):
+            return
+        self._last[side] = (x, y, yaw)
+        self.steps.append((x, y, yaw, side))

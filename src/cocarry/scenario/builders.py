@@ -8,9 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from cocarry.devices.bci_decoder import BciDecoder
+from cocarry.devices.bci_source import BciSource
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.scripted_operator import ScriptedOperator
 from cocarry.devices.scripted_timeline import ScriptedTimeline
+from cocarry.planning.bci_leader import BciLeader
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.joystick_leader import JoystickLeader
 from cocarry.planning.oracle_follower import OracleFollower
@@ -64,16 +67,28 @@ def build_controller(
     else:
         planners[Role.FOLLOWER] = build_follower(scenario, follower or p.follower, intention)
     if scenario.roles.device != "none":
-        planners[Role.LEADER] = JoystickLeader(p.template, p.leader, period)
+        if scenario.roles.leader_planner == "bci":
+            planners[Role.LEADER] = BciLeader(p.template, p.leader, period)
+        else:
+            planners[Role.LEADER] = JoystickLeader(p.template, p.leader, period)
     roles = RoleManager(planners, Role(scenario.roles.initial))
     return CarryController(scenario.control, roles, initial_pose(scenario))
 
 
-def build_leader_device(scenario: Scenario) -> InputDevice | None:
-    """The scripted leader input of the scenario, if any."""
+def build_leader_device(
+    scenario: Scenario, rng: np.random.Generator | None = None
+) -> InputDevice | None:
+    """The scripted leader input of the scenario, if any, through the BCI if it has one."""
     r = scenario.roles
+    device: InputDevice
     if r.device == "timeline":
-        return ScriptedTimeline(r.timeline)
-    if r.device == "operator":
-        return ScriptedOperator(r.operator)
-    return None
+        device = ScriptedTimeline(r.timeline)
+    elif r.device == "operator":
+        device = ScriptedOperator(r.operator)
+    else:
+        return None
+    if r.leader_planner == "bci":
+        if rng is None:
+            raise ValueError("a BCI leader needs the run's random generator")
+        device = BciDecoder(device, BciSource(r.bci, rng))
+    return device

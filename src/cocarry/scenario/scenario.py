@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
 from cocarry.parameters import Parameters, param
@@ -68,6 +69,14 @@ class RoleSetup(Parameters):
     )
     operator: tuple[OperatorStep, ...] = param((), "-", "operator steps (device = operator)")
     sequence: tuple[SequenceStep, ...] = param((), "-", "primitive sequence (initial = standalone)")
+    leader_planner: str = param(
+        "joystick",
+        "-",
+        "joystick: the FSM driven by the d-pad (IV); bci: the device's commands, decoded by a "
+        "BCI, set V directly (VI)",
+        choices=["joystick", "bci"],
+    )
+    bci: BciParameters = param(BciParameters(), "-", "the BCI's lag and false positives (VI)")
 
 
 @dataclass(frozen=True)

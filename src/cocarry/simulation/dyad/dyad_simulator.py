@@ -66,10 +66,10 @@ class DyadSimulator:
         self.follower = follower or scenario.planner.follower
         self.period_s = scenario.control.period_s
         rng = np.random.default_rng(self.seed)
-        sensor_rng, human_rng = rng.spawn(2)
+        sensor_rng, human_rng, device_rng = rng.spawn(3)
         self.intention = build_intention(scenario) if scenario.has_partner else None
         self.controller = build_controller(scenario, self.intention, self.follower)
-        self.leader_device = leader_device or build_leader_device(scenario)
+        self.leader_device = leader_device or build_leader_device(scenario, device_rng)
         self.table = TableBody(scenario.table)
         pose0 = initial_pose(scenario)
         self.servo = HandServo(scenario.robot.servo_bandwidth, self.period_s, pose0)

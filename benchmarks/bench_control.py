@@ -44,7 +44,8 @@ def _run(walking: bool) -> tuple[float, np.ndarray]:
     sim.run()
     wall = time.perf_counter() - start
     # The timing wrapper costs about 0.3 us per tick; it is left in the real-time factor.
-    return sim.time_s / wall, np.array(times[int(scenario.control.startup_s / sim.period_s) :]) / 1e3
+    engaged = int(scenario.control.startup_s / sim.period_s)
+    return sim.time_s / wall, np.array(times[engaged:]) / 1e3
 
 
 def main(argv: list[str] | None = None) -> dict[str, float]:

@@ -7,7 +7,11 @@ import sys
 from pathlib import Path
 
 HERE = Path(__file__).parent
-QUICK = {"bench_walking": ["--quick"], "bench_web": ["--seconds", "5"], "bench_control": ["--repeat", "2"]}
+QUICK = {
+    "bench_walking": ["--quick"],
+    "bench_web": ["--seconds", "5"],
+    "bench_control": ["--repeat", "2"],
+}
 
 
 def main() -> int:

@@ -7,6 +7,7 @@ closed loop is (5): X converges to Xd.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,9 +18,10 @@ from cocarry.control.axes import GRAVITY
 from cocarry.errors import InvalidParameter, SensorFault
 
 Vector = NDArray[np.float64]
+_GRAVITY_LIST = GRAVITY.tolist()
 
 
-@dataclass
+@dataclass(slots=True)
 class AdmittanceState:
     """Mutable state of the law: the output X and its velocity, per axis (x, y, z, yaw)."""
 
@@ -62,6 +64,11 @@ class AdmittanceLaw:
         self._inverse_k = np.where(self._k > 0.0, 1.0 / np.where(self._k > 0.0, self._k, 1.0), 0.0)
         self._no_k = (self._k <= 0.0).astype(float)
         self._inverse_b = 1.0 / self._b
+        self._k_list = self._k.tolist()
+        self._b_list = self._b.tolist()
+        self._gain_list = self._gain_per_step.tolist()
+        self._ib_list = self._inverse_b.tolist()
+        self._mass_list = [0.0] * 4
 
     def set_mass(self, mass: Vector) -> None:
         """Set the predicted inertia M per axis used in (4)."""
@@ -69,6 +76,7 @@ class AdmittanceLaw:
         if mass.shape != (4,) or not np.all(np.isfinite(mass)) or np.any(mass < 0.0):
             raise InvalidParameter("control.mass", mass.tolist(), "4 finite values >= 0")
         self.mass = mass.copy()
+        self._mass_list = mass.tolist()
 
     def reset(self, position: Vector, velocity: Vector | None = None) -> None:
         """Restart from the hands' pose ``position``, at rest unless ``velocity`` is given."""
@@ -104,14 +112,27 @@ class AdmittanceLaw:
         Raises:
             SensorFault: ``force_measured`` is not finite; the caller decides the fallback.
         """
-        if not np.isfinite(force_measured).all():
+        f = force_measured.tolist()
+        if not all(math.isfinite(v) for v in f):
             raise SensorFault(f"non-finite force measurement {force_measured!r}")
-        drive = self.drive(xd, dxd, ddxd)
-        self.last_drive = drive
+        # Scalar loop over the four axes: at control rate, cheaper than numpy on 4 numbers.
+        x, v, a = xd.tolist(), dxd.tolist(), ddxd.tolist()
+        pos = self.state.position.tolist()
+        k, b, g, m, ib = self._k_list, self._b_list, self._gain_list, self._mass_list, self._ib_list
+        drive = [0.0, 0.0, 0.0, 0.0]
+        new_pos = [0.0, 0.0, 0.0, 0.0]
+        new_vel = [0.0, 0.0, 0.0, 0.0]
+        for i in range(4):
+            # (4) K X0 = M (ddXd - G) + B dXd + K Xd
+            d = m[i] * (a[i] - _GRAVITY_LIST[i]) + b[i] * v[i] + k[i] * x[i]
+            drive[i] = d
+            # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
+            net = d - f[i]
+            p = pos[i] + (net - k[i] * pos[i]) * g[i]
+            new_pos[i] = p
+            new_vel[i] = (net - k[i] * p) * ib[i]
+        self.last_drive = np.array(drive)
         s = self.state
-        # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
-        s.position = (
-            s.position + (drive - force_measured - self._k * s.position) * self._gain_per_step
-        )
-        s.velocity = (drive - force_measured - self._k * s.position) / self._b
+        s.position = np.array(new_pos)
+        s.velocity = np.array(new_vel)
         return s.position

@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 Vector = NDArray[np.float64]
 
 
-@dataclass
+@dataclass(slots=True)
 class DesiredTrajectory:
     """Xd with its two derivatives, per axis (x, y, z, yaw), world frame.
 

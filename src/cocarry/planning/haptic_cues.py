@@ -7,6 +7,7 @@ Motion cues hold when the local velocity exceeds its motion threshold or the loc
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -43,8 +44,8 @@ class CueReading:
 
 
 def read_cues(
-    velocity_local: Vector,
-    force_local: Vector,
+    velocity_local: Sequence[float],
+    force_local: Sequence[float],
     params: FollowerParameters,
     template: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> CueReading:
@@ -59,16 +60,18 @@ def read_cues(
     """
     strength: dict[Cue, float] = {}
     direction = []
-    for i in range(3):
-        v_ratio = abs(velocity_local[i]) / params.motion_velocity[i]
-        f_ratio = abs(force_local[i]) / params.motion_force[i]
+    motion_v, motion_f, rest_v = params.motion_velocity, params.motion_force, params.rest_velocity
+    fraction = params.rest_fraction
+    for i, (v, f, vt) in enumerate(zip(velocity_local, force_local, template, strict=True)):
+        v_ratio = abs(v) / motion_v[i]
+        f_ratio = abs(f) / motion_f[i]
         ratio = max(v_ratio, f_ratio)
         strength[_MOTION[i]] = ratio if ratio >= 1.0 else 0.0
-        rest = max(params.rest_velocity[i], params.rest_fraction * abs(template[i]))
-        strength[_REST[i]] = 1.0 if abs(velocity_local[i]) < rest else 0.0
+        rest = max(rest_v[i], fraction * abs(vt))
+        strength[_REST[i]] = 1.0 if abs(v) < rest else 0.0
         # The robot's force opposes the partner's push, so a force cue points against F.
         if v_ratio >= f_ratio:
-            direction.append(1.0 if velocity_local[i] >= 0.0 else -1.0)
+            direction.append(1.0 if v >= 0.0 else -1.0)
         else:
-            direction.append(-1.0 if force_local[i] >= 0.0 else 1.0)
+            direction.append(-1.0 if f >= 0.0 else 1.0)
     return CueReading(strength, (direction[0], direction[1], direction[2]))

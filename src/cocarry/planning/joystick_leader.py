@@ -6,6 +6,7 @@ import logging
 from collections import deque
 
 from cocarry.devices.joystick_state import Button, JoystickState
+from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.planner import PlannerObservation
 from cocarry.planning.planner_parameters import LeaderParameters, TemplateParameters
 from cocarry.planning.primitive import Primitive
@@ -67,6 +68,13 @@ class JoystickLeader(TemplatePlanner):
         self._connected = True
         self.command = P.STOP
         self._in_transit = False
+        self._last_state: JoystickState | None = None
+        self._last_command = (P.STOP, (0.0, 0.0, 0.0))
+
+    def start(self, time_s: float, sample: DesiredTrajectory) -> None:
+        super().start(time_s, sample)
+        self._last_state = None
+        self._in_transit = False
 
     def _next_hop(self, target: Primitive) -> Primitive:
         """First primitive on the shortest path of the graph from the current one to target."""
@@ -94,7 +102,12 @@ class JoystickLeader(TemplatePlanner):
                 log.warning("t=%.3f s: leader input recovered", t)
             else:
                 log.warning("t=%.3f s: leader input lost: going to Stop, compliant", t)
-        target, template = command_from_joystick(state, self.params)
+        if state != self._last_state:
+            self._last_state = state
+            self._last_command = command_from_joystick(state, self.params)
+        elif not self._in_transit:
+            return  # same input, and the last decision already holds
+        target, template = self._last_command
         self.command = target
         current = self.fsm.current
         if target == current:

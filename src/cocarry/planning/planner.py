@@ -19,7 +19,7 @@ from cocarry.planning.primitive import Primitive
 Vector = NDArray[np.float64]
 
 
-@dataclass
+@dataclass(slots=True)
 class PlannerObservation:
     """What a planner may look at, every control tick.
 
@@ -38,7 +38,7 @@ class PlannerObservation:
     joystick: JoystickState = field(default=RELEASED)
 
 
-@dataclass
+@dataclass(slots=True)
 class PlannerOutput:
     """One planner sample: Xd and, for template planners, the primitive and V."""
 

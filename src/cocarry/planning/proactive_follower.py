@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from cocarry.errors import ForbiddenTransition
-from cocarry.planning.frame_change import world_to_local_velocity
 from cocarry.planning.haptic_cues import Cue, CueReading, read_cues
 from cocarry.planning.planner import PlannerObservation
 from cocarry.planning.planner_parameters import FollowerParameters, TemplateParameters
@@ -70,6 +70,7 @@ class ProactiveFollower(TemplatePlanner):
                 raise ForbiddenTransition(f"rule {rule} is not an edge of the transition graph")
         self.params = follower
         self.rules = rules
+        self._rules_from = {p: [r for r in rules if r.source == p] for p in Primitive}
         self.last_cues: CueReading | None = None
 
     def _default_template(
@@ -86,26 +87,33 @@ class ProactiveFollower(TemplatePlanner):
         return target.project((frontal, d[1] * t.side_speed, angular))
 
     def decide(self, observation: PlannerObservation) -> None:
+        t = observation.time_s
+        fsm = self.fsm
+        may_switch = fsm.time_in_state(t) >= self.params.min_dwell_s
+        self_due = t - fsm.last_transition_s >= self.params.self_transition_period_s - 1e-9
+        if not (may_switch or self_due):
+            return
         yaw = float(observation.position[3])
-        v_local = world_to_local_velocity(observation.velocity, yaw)
-        f_local = world_to_local_velocity(observation.force, yaw)
+        c, s = math.cos(yaw), math.sin(yaw)
+        vx, vy, _, w = observation.velocity.tolist()
+        fx, fy, _, tau = observation.force.tolist()
+        # The change of frame of world_to_local_velocity, on plain floats.
+        v_local = (c * vx + s * vy, -s * vx + c * vy, w)
+        f_local = (c * fx + s * fy, -s * fx + c * fy, tau)
         reading = read_cues(v_local, f_local, self.params, self.template)
         self.last_cues = reading
-        t = observation.time_s
-        current = self.fsm.current
-        if self.fsm.time_in_state(t) >= self.params.min_dwell_s:
+        current = fsm.current
+        if may_switch:
             best: CueRule | None = None
             best_strength = 0.0
-            for rule in self.rules:
-                if rule.source != current:
-                    continue
+            for rule in self._rules_from[current]:
                 strength = min(reading.strength[c] for c in rule.cues)
                 if strength >= 1.0 and strength > best_strength:
                     best, best_strength = rule, strength
             if best is not None:
                 self.switch(best.target, self._default_template(best.target, reading), t)
                 return
-        if t - self.fsm.last_transition_s >= self.params.self_transition_period_s - 1e-9:
+        if self_due:
             measured = (float(v_local[0]), float(v_local[1]), float(v_local[2]))
             self.switch(current, measured, t)
 

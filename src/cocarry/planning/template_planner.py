@@ -34,6 +34,7 @@ class TemplatePlanner(Planner):
         self.fsm = PrimitiveFSM(graph)
         self.trajectory = TemplateTrajectory(omega_from_rise_time(template.rise_time_s), period_s)
         self.template = (0.0, 0.0, 0.0)
+        self._template_array = np.zeros(3)
 
     @property
     def primitive(self) -> Primitive:
@@ -43,6 +44,7 @@ class TemplatePlanner(Planner):
         self.trajectory.reset(sample)
         self.fsm.reset(Primitive.STOP, time_s)
         self.template = (0.0, 0.0, 0.0)
+        self._template_array = np.zeros(3)
 
     def switch(
         self, target: Primitive, template: tuple[float, float, float], time_s: float
@@ -50,6 +52,7 @@ class TemplatePlanner(Planner):
         """Take a transition (FSM-checked) and set V, projected on the target's components."""
         self.fsm.transition(target, time_s)
         self.template = self.template_params.saturate(target.project(template))
+        self._template_array = np.array(self.template)
 
     @abstractmethod
     def decide(self, observation: PlannerObservation) -> None:
@@ -57,8 +60,8 @@ class TemplatePlanner(Planner):
 
     def step(self, observation: PlannerObservation) -> PlannerOutput:
         self.decide(observation)
-        sample = self.trajectory.step(np.asarray(self.template))
-        return PlannerOutput(sample, self.fsm.current, np.asarray(self.template))
+        sample = self.trajectory.step(self._template_array)
+        return PlannerOutput(sample, self.fsm.current, self._template_array)
 
     def telemetry(self) -> dict[str, float | str]:
         v = self.trajectory.velocity_local

@@ -52,11 +52,11 @@ class TemplateTrajectory:
 
     def step(self, template: Vector) -> DesiredTrajectory:
         """Advance one period with template V held; return the new Xd sample."""
-        self.template = np.asarray(template, dtype=float)
+        self.template = template
         previous = self.sample
         dt = self.period_s
         # The filter's output is Vd_l; its rate is the local acceleration of Xd.
-        (vf, vl, w), (af, al, aw) = self.filter.step_values(self.template.tolist())
+        (vf, vl, w), (af, al, aw) = self.filter.step_values(np.asarray(template).tolist())
         # Heading first (trapezoid), then the position with the velocity rotated at the new
         # heading; scalar code, as this runs at control rate on three numbers.
         px, py, pz, yaw0 = previous.position.tolist()

@@ -29,7 +29,7 @@ Vector = NDArray[np.float64]
 log = logging.getLogger(__name__)
 
 
-@dataclass
+@dataclass(slots=True)
 class ControllerOutput:
     """One tick: the hands' command X and what produced it."""
 
@@ -37,7 +37,6 @@ class ControllerOutput:
     velocity: Vector  # dX
     desired: DesiredTrajectory  # Xd, dXd, ddXd
     equilibrium: Vector  # X0 of (4)
-    force_law: Vector  # F of (3) at the new state
     force_used: Vector  # the measurement fed to the law (after the fault guard)
     primitive: Primitive | None
     template: Vector
@@ -85,7 +84,8 @@ class CarryController:
 
     def _guard(self, force: Vector, time_s: float) -> Vector:
         """Replace a non-finite measurement by the last finite one; log fault start and end."""
-        finite = bool(np.isfinite(force).all())
+        values = np.asarray(force, dtype=float).reshape(-1).tolist()
+        finite = len(values) == 4 and all(math.isfinite(v) for v in values)
         if finite != (not self._fault):
             self._fault = not finite
             if self._fault:
@@ -95,7 +95,7 @@ class CarryController:
             else:
                 log.warning("t=%.3f s: force sensor recovered", time_s)
         if finite:
-            self._last_force = np.array(force, dtype=float)
+            self._last_force = np.array(values)
             self._have_force = True
         return self._last_force
 
@@ -122,7 +122,7 @@ class CarryController:
                 the robot's hands apply on the object. NaN/inf are a logged sensor fault.
             joystick: The leader's input device state.
         """
-        force = self._guard(np.asarray(force_measured, dtype=float), time_s)
+        force = self._guard(force_measured, time_s)
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
                 estimating = time_s < self.params.mass_estimation_s - 1e-9
@@ -154,7 +154,6 @@ class CarryController:
             velocity=self.law.state.velocity,
             desired=d,
             equilibrium=self.law.equilibrium(drive, d.position),
-            force_law=self.law.force(drive),
             force_used=force,
             primitive=primitive,
             template=template,

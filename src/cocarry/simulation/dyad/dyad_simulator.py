@@ -151,7 +151,7 @@ class DyadSimulator:
         px, py, _, yaw = pose.tolist()
         ux, uy = math.cos(yaw), math.sin(yaw)
         h = self._table_half[0]
-        center = np.array([px + h * ux, py + h * uy])
+        center = (px + h * ux, py + h * uy)
         if (
             self.walker is not None
             and self.regulator is not None
@@ -160,12 +160,13 @@ class DyadSimulator:
             # V.B: the body follows the hands; the pattern generator walks it there.
             reference = self.regulator.step((px, py, yaw), self.walking_state)
             self.walking_state = self.walker.step(reference)
-            robot_body = self.walking_state.com_position[:2]
+            robot_body = tuple(self.walking_state.com_position[:2].tolist())
         else:
             back = self.scenario.robot.footprint_offset_m
-            robot_body = np.array([px - back * ux, py - back * uy])
+            robot_body = (px - back * ux, py - back * uy)
         ahead = self.scenario.human.footprint_offset_m
-        human_body = np.array([grasp_pose[0] + ahead * ux, grasp_pose[1] + ahead * uy])
+        gx, gy = float(grasp_pose[0]), float(grasp_pose[1])
+        human_body = (gx + ahead * ux, gy + ahead * uy)
         hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
         hit_robot = self.world.circle_hits(robot_body, self.scenario.robot.footprint_radius_m)
         hit_human = self.partner is not None and self.world.circle_hits(
@@ -215,10 +216,10 @@ class DyadSimulator:
             pose,
             grasp_pose[:2],
             grasp_vel[:2],
-            robot_body,
         ):
             values.extend(part.tolist())
-        values.extend(human_body.tolist() if self.partner is not None else (math.nan, math.nan))
+        values.extend(robot_body)
+        values.extend(human_body if self.partner is not None else (math.nan, math.nan))
         values.extend(out.template.tolist())
         values += (
             v_frontal,

@@ -8,6 +8,8 @@ from collections import deque
 import numpy as np
 from numpy.typing import NDArray
 
+from cocarry.simulation.noise_block import NoiseBlock
+
 Vector = NDArray[np.float64]
 
 
@@ -37,8 +39,10 @@ class ForceSensor:
             [np.array(initial, dtype=float)] * (delay + 1), maxlen=delay + 1
         )
         self._alpha = -math.expm1(-2.0 * math.pi * cutoff_hz * period_s)
-        self._rng = rng
-        self.value = np.array(initial, dtype=float)
+        self._noise = NoiseBlock(rng, 4)
+        self._sigma = self.noise_std.tolist()
+        self._value = [float(v) for v in initial]
+        self.value = np.array(self._value)
 
     def push(self, true_wrench: Vector) -> None:
         """Feed the true wrench of the tick that just ended."""
@@ -46,6 +50,12 @@ class ForceSensor:
 
     def read(self) -> Vector:
         """The measurement available now."""
-        raw = self._buffer[0] + self.noise_std * self._rng.standard_normal(4)
-        self.value = self.value + self._alpha * (raw - self.value)
+        true = self._buffer[0].tolist()
+        noise = self._noise.row()
+        a = self._alpha
+        self._value = [
+            v + a * (x + s * n - v)
+            for v, x, s, n in zip(self._value, true, self._sigma, noise, strict=True)
+        ]
+        self.value = np.array(self._value)
         return self.value

@@ -39,6 +39,7 @@ class TableBody:
     def __init__(self, params: TableParameters) -> None:
         self.params = params
         self.half_extents = np.array([0.5 * params.length_m, 0.5 * params.width_m])
+        self._yaw_inertia = params.yaw_inertia_center
 
     def center(self, pose: Vector) -> Vector:
         """Planar centre (x, y) of the table for the hands' pose X (x, y, z, yaw)."""
@@ -47,11 +48,12 @@ class TableBody:
 
     def partner_grasp(self, pose: Vector, velocity: Vector) -> tuple[Vector, Vector]:
         """Pose (x, y, z, yaw) and velocity of the partner's grasp point."""
-        c, s = math.cos(pose[3]), math.sin(pose[3])
+        x, y, z, yaw = pose.tolist()
+        vx, vy, vz, w = velocity.tolist()
+        c, s = math.cos(yaw), math.sin(yaw)
         length = self.params.length_m
-        w = velocity[3]
-        p = np.array([pose[0] + length * c, pose[1] + length * s, pose[2], pose[3]])
-        v = np.array([velocity[0] - length * w * s, velocity[1] + length * w * c, velocity[2], w])
+        p = np.array([x + length * c, y + length * s, z, yaw])
+        v = np.array([vx - length * w * s, vy + length * w * c, vz, w])
         return p, v
 
     def robot_wrench(
@@ -66,16 +68,19 @@ class TableBody:
         p = self.params
         m = p.mass_kg
         h = 0.5 * p.length_m
-        c, s = math.cos(pose[3]), math.sin(pose[3])
-        w, dw = velocity[3], acceleration[3]
+        yaw = float(pose[3])
+        c, s = math.cos(yaw), math.sin(yaw)
+        ax, ay, az, dw = acceleration.tolist()
+        w = float(velocity[3])
+        hx, hy, hz, htau = partner_wrench.tolist()
         # Acceleration of the centre: a_X + h (dw u_perp - w^2 u).
-        acx = acceleration[0] + h * (-dw * s - w * w * c)
-        acy = acceleration[1] + h * (dw * c - w * w * s)
-        fx = m * acx - partner_wrench[0]
-        fy = m * acy - partner_wrench[1]
-        fz = m * (acceleration[2] + STANDARD_GRAVITY) - partner_wrench[2]
+        acx = ax + h * (-dw * s - w * w * c)
+        acy = ay + h * (dw * c - w * w * s)
+        fx = m * acx - hx
+        fy = m * acy - hy
+        fz = m * (az + STANDARD_GRAVITY) - hz
         # Torque balance about the centre; X is at -h u and the partner at +h u from it.
         u_cross_fr = c * fy - s * fx
-        u_cross_fh = c * partner_wrench[1] - s * partner_wrench[0]
-        tau = p.yaw_inertia_center * dw - partner_wrench[3] + h * u_cross_fr - h * u_cross_fh
+        u_cross_fh = c * hy - s * hx
+        tau = self._yaw_inertia * dw - htau + h * u_cross_fr - h * u_cross_fh
         return np.array([fx, fy, fz, tau])

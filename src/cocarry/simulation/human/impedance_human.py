@@ -14,6 +14,7 @@ from cocarry.planning.primitive import Primitive
 from cocarry.scheme.role import Role
 from cocarry.simulation.human.human_parameters import HumanParameters
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+from cocarry.simulation.noise_block import NoiseBlock
 
 Vector = NDArray[np.float64]
 
@@ -51,6 +52,7 @@ class ImpedanceHuman(PartnerModel):
         self.mass = table_mass_kg
         self.period_s = period_s
         self.rng = rng
+        self._noise = NoiseBlock(rng, 3)
         self._delay = max(1, round(params.reaction_delay_s / period_s))
         self._perceived: deque[tuple[Vector, Vector]] = deque(maxlen=self._delay + 1)
         self._leading = True
@@ -59,7 +61,7 @@ class ImpedanceHuman(PartnerModel):
         self._follow_target = np.zeros(4)
         self._height = math.nan
         self._last_wrench = np.zeros(4)
-        self._desired = np.zeros(4)
+        self._desired: list[float] = [0.0, 0.0, 0.0, 0.0]
         # A following partner smooths what it perceives before extrapolating it.
         self._smoothing = -math.expm1(-period_s / params.perception_smoothing_s)
         self._velocity_estimate = np.zeros(4)
@@ -87,22 +89,17 @@ class ImpedanceHuman(PartnerModel):
                 self._velocity_estimate = grasp.velocity.copy()
                 self._trend_estimate = np.zeros(4)
 
-    def _intended_grasp(self, time_s: float) -> tuple[Vector, Vector, Vector]:
+    def _intended_grasp(self, time_s: float) -> tuple[list[float], list[float], list[float]]:
         """Intended pose, velocity and acceleration of the partner's grasp point."""
         d = self.intention.sample(time_s)
-        yaw, w, dw = d.position[3], d.velocity[3], d.acceleration[3]
+        x, y, _, yaw = d.position.tolist()
+        vx, vy, _, w = d.velocity.tolist()
+        ax, ay, _, dw = d.acceleration.tolist()
         c, s = math.cos(yaw), math.sin(yaw)
         length = self.length
-        pose = np.array([d.position[0] + length * c, d.position[1] + length * s, 0.0, yaw])
-        vel = np.array([d.velocity[0] - length * w * s, d.velocity[1] + length * w * c, 0.0, w])
-        acc = np.array(
-            [
-                d.acceleration[0] - length * (dw * s + w * w * c),
-                d.acceleration[1] + length * (dw * c - w * w * s),
-                0.0,
-                dw,
-            ]
-        )
+        pose = [x + length * c, y + length * s, 0.0, yaw]
+        vel = [vx - length * w * s, vy + length * w * c, 0.0, w]
+        acc = [ax - length * (dw * s + w * w * c), ay + length * (dw * c - w * w * s), 0.0, dw]
         return pose, vel, acc
 
     def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
@@ -119,8 +116,7 @@ class ImpedanceHuman(PartnerModel):
             return self._last_wrench
         share = p.load_share * self.mass
         if self._leading:
-            target_a, target_vel_a, target_acc = self._intended_grasp(time_s)
-            target, target_vel = target_a.tolist(), target_vel_a.tolist()
+            target, target_vel, target_acc = self._intended_grasp(time_s)
             k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
             feedforward = (share * target_acc[0], share * target_acc[1])
         else:
@@ -138,7 +134,7 @@ class ImpedanceHuman(PartnerModel):
             k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
             # Being led, a person also resists a little, relative to the ground.
             feedforward = (-p.follower_drag * vel_seen[0], -p.follower_drag * vel_seen[1])
-        self._desired = np.array(target)
+        self._desired = target
         fx = (
             k_xy * (target[0] - pose_seen[0])
             + b_xy * (target_vel[0] - vel_seen[0])
@@ -160,8 +156,16 @@ class ImpedanceHuman(PartnerModel):
             + p.stiffness_z * (self._height - grasp.pose[2])
             - p.damping_z * grasp.velocity[2]
         )
-        nx, ny, nz = (p.force_noise_std_n * self.rng.standard_normal(3)).tolist()
-        wrench = np.array([grip * (fx + nx), grip * (fy + ny), grip * (fz + nz), grip * tau])
+        nx, ny, nz = self._noise.row()
+        sigma = p.force_noise_std_n
+        wrench = np.array(
+            [
+                grip * (fx + sigma * nx),
+                grip * (fy + sigma * ny),
+                grip * (fz + sigma * nz),
+                grip * tau,
+            ]
+        )
         self._last_wrench = wrench
         return wrench
 

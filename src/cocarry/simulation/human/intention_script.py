@@ -90,6 +90,8 @@ class IntentionScript:
         )
         pose[:, 2] = pose[0, 2]
         pose[:, 3] = yaw
+        for array in (pose, vel, acc):
+            array.flags.writeable = False
         self.poses = pose
         self.velocities = vel
         self.accelerations = acc
@@ -101,9 +103,8 @@ class IntentionScript:
         k = self._index(time_s)
         if time_s >= self.duration_s:
             return DesiredTrajectory.at_rest(self.poses[k])
-        return DesiredTrajectory(
-            self.poses[k].copy(), self.velocities[k].copy(), self.accelerations[k].copy()
-        )
+        # Read-only views of the precomputed rows (the arrays are not writeable).
+        return DesiredTrajectory(self.poses[k], self.velocities[k], self.accelerations[k])
 
     def label(self, time_s: float) -> Primitive:
         return _PRIMITIVES[self._labels[self._index(time_s)]]

@@ -14,7 +14,7 @@ from cocarry.scheme.role import Role
 Vector = NDArray[np.float64]
 
 
-@dataclass
+@dataclass(slots=True)
 class GraspState:
     """The partner's grasp point: pose (x, y, z, yaw) and velocity, world frame."""
 

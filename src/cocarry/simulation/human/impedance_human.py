@@ -24,8 +24,9 @@ class ImpedanceHuman(PartnerModel):
 
     Leading: the intended pose of X (from the script) is mapped to the partner's grasp point
     ``table_length`` ahead along the intended heading; the partner pulls towards it through its
-    impedance, feeding forward its share of the table inertia, from a state perceived one
-    reaction delay ago. Following: it anticipates the perceived velocity (extrapolated by
+    impedance, feeding forward its share of the table inertia: the stiffness acts on the pose
+    perceived one reaction delay ago, the damping (intrinsic to the arm) on the current
+    velocity. Following: it anticipates the perceived velocity (extrapolated by
     ``anticipation_s``) with a compliant impedance. Forces are saturated and noisy.
 
     Args:
@@ -118,6 +119,9 @@ class ImpedanceHuman(PartnerModel):
         if self._leading:
             target, target_vel, target_acc = self._intended_grasp(time_s)
             k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
+            # The arm's viscosity is intrinsic (muscles, no delay); the position loop that
+            # steers it towards the intention runs on what was perceived a delay ago.
+            vel_damped = grasp.velocity.tolist()
             feedforward = (share * target_acc[0], share * target_acc[1])
         else:
             # Anticipate: extrapolate the perceived velocity by its (smoothed) trend.
@@ -132,23 +136,24 @@ class ImpedanceHuman(PartnerModel):
             target, target_vel = self._follow_target.tolist(), target_vel_a.tolist()
             k_xy, b_xy = p.follower_stiffness_xy, p.follower_damping_xy
             k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
+            vel_damped = vel_seen
             # Being led, a person also resists a little, relative to the ground.
             feedforward = (-p.follower_drag * vel_seen[0], -p.follower_drag * vel_seen[1])
         self._desired = target
         fx = (
             k_xy * (target[0] - pose_seen[0])
-            + b_xy * (target_vel[0] - vel_seen[0])
+            + b_xy * (target_vel[0] - vel_damped[0])
             + feedforward[0]
         )
         fy = (
             k_xy * (target[1] - pose_seen[1])
-            + b_xy * (target_vel[1] - vel_seen[1])
+            + b_xy * (target_vel[1] - vel_damped[1])
             + feedforward[1]
         )
         norm = math.hypot(fx, fy)
         if norm > p.force_limit_n:
             fx, fy = fx * p.force_limit_n / norm, fy * p.force_limit_n / norm
-        tau = k_yaw * (target[3] - pose_seen[3]) + b_yaw * (target_vel[3] - vel_seen[3])
+        tau = k_yaw * (target[3] - pose_seen[3]) + b_yaw * (target_vel[3] - vel_damped[3])
         tau = max(-p.torque_limit_nm, min(p.torque_limit_nm, tau))
         # The vertical arm is intrinsic (no delay): it carries its share of the weight.
         fz = (

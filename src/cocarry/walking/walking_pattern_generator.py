@@ -33,6 +33,10 @@ _EMERGENCY_POLE = 3.0
 _STOP_DEFERRALS = 2
 
 
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
 def _rotate(yaw: float, x: float, y: float) -> tuple[float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     return c * x - s * y, s * x + c * y
@@ -44,6 +48,13 @@ class WalkingPatternGenerator:
     Call :meth:`step` every control tick with the reference velocity in the robot frame. The
     MPC is re-solved every sampling period T; in between the CoM is integrated exactly under
     the constant planned jerk and the swing foot follows its re-planned trajectory.
+
+    Footstep feedback (optional, off unless ``measured_feet`` is passed to :meth:`step`): on a
+    physical robot the feet do not land exactly on their targets (servo lag, slip). At each
+    touchdown the generator then re-anchors the feet on the ground on their measured poses,
+    so that the next steps, the ZMP constraints and the swing start from where the feet
+    really are; the planned CoM is left as planned (the robot's CoM task tracks it). Without
+    it the feet land exactly on their targets, as in the dyad simulator.
 
     Fault behaviour: a reference beyond the limits is saturated; a non-finite one is replaced
     by zero. A failed solve (solver status not optimal, iteration limit, NaN) keeps the last
@@ -114,17 +125,36 @@ class WalkingPatternGenerator:
         self.last_preview: SupportPreview | None = None
         self._last_status = "not solved"
         self.failures = 0
+        #: Touchdowns so far (a host re-synchronises its own frames on them).
+        self.touchdowns = 0
+        #: The foot of the last touchdown.
+        self.last_touchdown_side: FootSide | None = None
+        #: Landing error (measured - target) of the last touchdown: (x [m], y [m], yaw [rad]).
+        self.last_landing_error = np.zeros(3)
+        self._measured_feet: dict[FootSide, tuple[float, float, float]] | None = None
 
     # ------------------------------------------------------------------ control tick
-    def step(self, reference_velocity_local: tuple[float, float, float]) -> WalkingState:
+    def step(
+        self,
+        reference_velocity_local: tuple[float, float, float],
+        measured_feet: dict[FootSide, tuple[float, float, float]] | None = None,
+    ) -> WalkingState:
         """Advance one control tick.
 
         Args:
             reference_velocity_local: (vx [m/s], vy [m/s], wz [rad/s]) in the robot frame.
+            measured_feet: Optional measured (x [m], y [m], yaw [rad]) of each foot, world
+                frame (footstep feedback): used at touchdowns only, see the class docstring.
 
         Returns:
             The walking state at the end of the tick.
         """
+        if measured_feet is not None:
+            for side in (FootSide.LEFT, FootSide.RIGHT):
+                pose = measured_feet[side]
+                if len(pose) != 3 or not all(math.isfinite(float(v)) for v in pose):
+                    raise InvalidParameter("measured_feet", measured_feet, "finite (x, y, yaw)")
+        self._measured_feet = measured_feet
         reference = self.saturation.step(reference_velocity_local)
         if self.safe_stop:
             reference = (0.0, 0.0, 0.0)
@@ -181,10 +211,20 @@ class WalkingPatternGenerator:
         new = self.timing.following(old, walking) if self._started else old
         self._started = True
         if new.step_index != old.step_index:
-            # Touchdown: the swing foot lands exactly on its target.
+            # Touchdown: the swing foot lands exactly on its target, or where it was measured.
             side = old.support_side.other
             tx, ty, tyaw = self.swing_target
             self.feet[side] = np.array([tx, ty, 0.0, tyaw])
+            self.touchdowns += 1
+            self.last_touchdown_side = side
+            measured = self._measured_feet
+            if measured is not None:
+                mx, my, myaw = (float(v) for v in measured[side])
+                self.last_landing_error = np.array([mx - tx, my - ty, _wrap(myaw - tyaw)])
+                for foot in (FootSide.LEFT, FootSide.RIGHT):
+                    fx, fy, fyaw = (float(v) for v in measured[foot])
+                    yaw = float(self.feet[foot][3])  # kept continuous (not wrapped)
+                    self.feet[foot] = np.array([fx, fy, 0.0, yaw + _wrap(fyaw - yaw)])
         return new
 
     def _enter(

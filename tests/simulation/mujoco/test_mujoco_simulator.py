@@ -146,3 +146,19 @@ def test_render_a_few_frames(tmp_path) -> None:
     assert rendered.poster_path.stat().st_size > 1000
     assert rendered.video_path is not None
     assert rendered.video_path.stat().st_size > 0
+
+
+# slow: about 4-6 s of wall time each
+@pytest.mark.parametrize("name", ["straight_walk"])
+def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
+    # the whole scenario: the table ends in the goal, no fall, no drop, no collision
+    sim = MujocoSimulator(load_scenario(name))
+    sim.run()
+    frame = sim.frame()
+    assert sim.failure is None
+    assert sim.collisions == 0
+    assert sim.goal_time_s is not None
+    assert warning_counts(sim.host.data) == {}
+    # the hands follow X: the body keeps up with the partner
+    gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
+    assert gap.max() < 0.1

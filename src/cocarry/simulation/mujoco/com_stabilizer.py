@@ -9,6 +9,11 @@ import numpy as np
 from cocarry.simulation.mujoco.mujoco_parameters import BalanceParameters
 
 
+def _rotate(yaw: float, vector: np.ndarray) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([c * vector[0] - s * vector[1], s * vector[0] + c * vector[1]])
+
+
 class ComStabilizer:
     """Turns the planned CoM into the CoM target of the whole-body IK.
 
@@ -20,6 +25,14 @@ class ComStabilizer:
     out: it closes a positive loop through the compliant arms). The DCM feedback moves it further by
     ``-k (xi - xi_ref)``, ``xi = c + dc / omega``, which shifts the real ZMP against the
     divergence (the servos are stiff: a CoM target shift is a ZMP shift).
+
+    The DCM error is measured **relative to the support** (the stance foot, or the middle of
+    the feet in double support), in the support's frame: the measured DCM relative to the
+    measured support against the planned DCM relative to the planned support. The plan's
+    world frame and the real one drift apart as the feet land short or slip (measured: 8 cm
+    over 12 s of walking), and a world-frame error would feed that drift back as a CoM shift
+    (with gain 0.5 the standing robot rocked); relative to the support only the robot's
+    rocking on its feet is left, which is what the feedback must damp.
 
     Args:
         parameters: Gains, filter and bound.
@@ -43,11 +56,13 @@ class ComStabilizer:
         self._alpha = -math.expm1(-2.0 * math.pi * parameters.load_filter_cutoff_hz * period_s)
         self.load_offset_m = np.zeros(2)
         self.dcm_offset_m = np.zeros(2)
+        self.dcm_error_m = np.zeros(2)
         self._initialised = False
 
     def reset(self) -> None:
         self.load_offset_m = np.zeros(2)
         self.dcm_offset_m = np.zeros(2)
+        self.dcm_error_m = np.zeros(2)
         self._initialised = False
 
     def step(
@@ -58,6 +73,9 @@ class ComStabilizer:
         com_velocity_measured_world: np.ndarray,
         force_on_object_world: np.ndarray,
         position_x_world: np.ndarray,
+        support_planned_world: tuple[float, float, float] | None = None,
+        support_measured_world: tuple[float, float, float] | None = None,
+        feedback: bool = True,
     ) -> np.ndarray:
         """The horizontal CoM target (x, y) [m], world frame.
 
@@ -68,6 +86,10 @@ class ComStabilizer:
             com_velocity_measured_world: Measured CoM velocity [m/s].
             force_on_object_world: F, the hands' force on the object [N], world frame.
             position_x_world: X, where F is applied [m], world frame.
+            support_planned_world: Planned support (x [m], y [m], yaw [rad]); with
+                ``support_measured_world`` the DCM error is taken relative to the support.
+            support_measured_world: Measured support (x [m], y [m], yaw [rad]).
+            feedback: False to leave the DCM feedback out of this tick's target.
         """
         p = self.parameters
         c_ref = np.asarray(com_planned_world, dtype=float)[:2]
@@ -85,7 +107,18 @@ class ComStabilizer:
             np.asarray(com_velocity_measured_world, dtype=float)[:2] / self._omega
         )
         xi_ref = c_ref + np.asarray(com_velocity_planned_world, dtype=float)[:2] / self._omega
-        self.dcm_offset_m = -p.dcm_feedback_gain * (xi - xi_ref)
+        if support_planned_world is not None and support_measured_world is not None:
+            # (xi - s_measured) in the measured support frame against (xi_ref - s_planned) in
+            # the planned one, back to the world by the planned support's yaw
+            px, py, pyaw = support_planned_world
+            mx, my, myaw = support_measured_world
+            local_measured = _rotate(-myaw, xi - np.array([mx, my]))
+            local_planned = _rotate(-pyaw, xi_ref - np.array([px, py]))
+            error = _rotate(pyaw, local_measured - local_planned)
+        else:
+            error = xi - xi_ref
+        self.dcm_error_m = error
+        self.dcm_offset_m = -p.dcm_feedback_gain * error if feedback else np.zeros(2)
         offset = self.load_offset_m + self.dcm_offset_m
         norm = float(np.linalg.norm(offset))
         if norm > p.max_com_offset_m:
@@ -98,4 +131,6 @@ class ComStabilizer:
             "balance/load_offset_y_m": float(self.load_offset_m[1]),
             "balance/dcm_offset_x_m": float(self.dcm_offset_m[0]),
             "balance/dcm_offset_y_m": float(self.dcm_offset_m[1]),
+            "balance/dcm_error_x_m": float(self.dcm_error_m[0]),
+            "balance/dcm_error_y_m": float(self.dcm_error_m[1]),
         }

@@ -112,6 +112,7 @@ class HumanoidHost:
         posture[self._robot_qpos] = key_qpos[self._scene_qpos]
         self.ik = WholeBodyIk(self.robot, p.ik, posture)
         self._pelvis = self.scene.body_id("base_link")
+        self._sole_sites = {s: self.scene.site_id(f"{s}_sole_link") for s in ("left", "right")}
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
         self.last_wrench: HandsWrench | None = None
@@ -166,6 +167,17 @@ class HumanoidHost:
         base[3:] = turned
         data.qpos[root] = base
         mujoco.mj_forward(self.model, data)
+
+    def sole_pose_planar(self, side: str) -> tuple[float, float, float]:
+        """Measured (x [m], y [m], yaw [rad]) of the ``{side}_sole_link`` site, world frame."""
+        site = self._sole_sites[side]
+        rotation = self.data.site_xmat[site].reshape(3, 3)
+        position = self.data.site_xpos[site]
+        return (
+            float(position[0]),
+            float(position[1]),
+            float(np.arctan2(rotation[1, 0], rotation[0, 0])),
+        )
 
     def robot_qpos(self) -> np.ndarray:
         """The simulated robot's qpos, in the robot model's layout."""

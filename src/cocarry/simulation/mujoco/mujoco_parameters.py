@@ -145,10 +145,11 @@ class BalanceParameters(Parameters):
     """
 
     dcm_feedback_gain: float = param(
-        0.0,
+        0.5,
         "-",
-        "CoM target shift per metre of DCM error (measured minus planned); off: with 0.5 the "
-        "standing robot rocks (measured)",
+        "CoM target shift per metre of DCM error (measured minus planned, relative to the "
+        "support foot); 0: off (the robot rocks on its feet walking, 5 deg of roll, and "
+        "drifts from the plan)",
         ge=0.0,
         le=5.0,
     )
@@ -169,14 +170,17 @@ class BalanceParameters(Parameters):
 def talos_walking_parameters() -> WalkingParameters:
     """The walking pattern generator's constants for TALOS (feet of ``models/talos``).
 
-    The CoM height is set at run time from the carry keyframe.
+    The CoM height is set at run time from the carry keyframe. The forward limit saturates
+    the reference CoM velocity that the body regulator sends to the MPC: 0.5 m/s (steps of
+    0.40 m at 0.8 s per step, below ``step_forward_max_m``); with 0.4 m/s the robot could not
+    keep up with a partner at 0.45 m/s (straight_walk), the arms stretched and it fell.
     """
     return WalkingParameters(
         foot_length_m=0.21,
         foot_width_m=0.13,
         feet_spacing_m=0.17,
         step_lateral_min_m=0.16,
-        max_forward_velocity_m_s=0.4,
+        max_forward_velocity_m_s=0.5,
         max_backward_velocity_m_s=0.3,
     )
 
@@ -202,6 +206,12 @@ class MujocoSimulatorParameters(Parameters):
         "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
+    footstep_feedback: bool = param(
+        False,
+        "-",
+        "Re-anchor the pattern generator's feet (and the IK's frame) on the measured feet at "
+        "each touchdown",
+    )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0
     )

@@ -41,10 +41,29 @@ from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_e
 from cocarry.simulation.world.goal_region import GoalRegion
 from cocarry.simulation.world.world_map import WorldMap
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
+from cocarry.walking.support_phase import FootSide, SupportPhase
 from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
 from cocarry.walking.walking_state import WalkingState
 
 log = logging.getLogger(__name__)
+
+
+def _support_pose(
+    phase: SupportPhase, left: np.ndarray, right: np.ndarray, planar: bool = False
+) -> tuple[float, float, float]:
+    """(x, y, yaw) of the support: the stance foot, or the feet's middle in double support."""
+    yaw_index = 2 if planar else 3
+    if phase is SupportPhase.LEFT:
+        return (float(left[0]), float(left[1]), float(left[yaw_index]))
+    if phase is SupportPhase.RIGHT:
+        return (float(right[0]), float(right[1]), float(right[yaw_index]))
+    turn = (float(right[yaw_index]) - float(left[yaw_index]) + math.pi) % (2 * math.pi) - math.pi
+    return (
+        0.5 * float(left[0] + right[0]),
+        0.5 * float(left[1] + right[1]),
+        float(left[yaw_index]) + 0.5 * turn,
+    )
+
 
 #: Wall-time components of a tick, in the order of the loop.
 LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
@@ -210,7 +229,15 @@ class MujocoSimulator:
             (float(hands_target[0]), float(hands_target[1]), float(hands_target[3])),
             self.walking_state,
         )
-        state = self.walking.step(reference)
+        measured_feet = {
+            side: host.sole_pose_planar(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
+        }
+        touchdowns = self.walking.touchdowns
+        state = self.walking.step(
+            reference, measured_feet if self.parameters.footstep_feedback else None
+        )
+        if self.parameters.footstep_feedback and self.walking.touchdowns != touchdowns:
+            self._reanchor_ik(measured_feet)
         self.walking_state = state
         mujoco.mj_subtreeVel(host.model, data)
         # the measured (low-passed) wrench, at the measured X
@@ -224,11 +251,34 @@ class MujocoSimulator:
             data.subtree_linvel[self._pelvis],
             force,
             position_x,
+            _support_pose(state.support_phase, state.left_foot_pose, state.right_foot_pose),
+            _support_pose(
+                state.support_phase,
+                np.array(measured_feet[FootSide.LEFT]),
+                np.array(measured_feet[FootSide.RIGHT]),
+                planar=True,
+            ),
+            # standing the feedback is off: the robot does not rock in double support, and the
+            # CoM shift it made there leaked into F as a spurious turn cue (measured)
+            feedback=state.is_walking,
         )
         host.set_com_target(np.array([com_xy[0], com_xy[1], self._com_height_m]))
         left, right = state.left_foot_pose, state.right_foot_pose
         host.set_sole_targets(
             transform(left[:3], float(left[3])), transform(right[:3], float(right[3]))
+        )
+
+    def _reanchor_ik(self, measured_feet: dict[FootSide, tuple[float, float, float]]) -> None:
+        # the IK's world frame moved onto the real one at the landed foot, so that the feet
+        # the generator re-anchored on their measured poses are where the IK has them
+        side = self.walking.last_touchdown_side
+        if side is None:
+            return
+        ik = self.host.ik.sole_pose_planar(side.value)
+        mx, my, myaw = measured_feet[side]
+        turn = (myaw - ik[2] + math.pi) % (2 * math.pi) - math.pi
+        self.host.ik.move_reference_on_floor(
+            np.array([mx - ik[0], my - ik[1]]), turn, np.array(ik[:2])
         )
 
     def step(self) -> None:

@@ -6,6 +6,7 @@ import logging
 from dataclasses import dataclass
 
 import mink
+import mujoco
 import numpy as np
 
 from cocarry.errors import SolverFailure
@@ -109,6 +110,46 @@ class WholeBodyIk:
     def reset(self, qpos_robot: np.ndarray) -> None:
         """Set the reference configuration (robot qpos, floating base included)."""
         self.configuration.update(np.array(qpos_robot, dtype=float))
+
+    def move_reference_on_floor(
+        self, translation_world: np.ndarray, yaw_rad: float, pivot_world: np.ndarray
+    ) -> None:
+        """Move the reference configuration rigidly on the floor (re-synchronise its frame).
+
+        The floating base of the reference is turned by ``yaw_rad`` about the vertical through
+        ``pivot_world`` and translated by ``translation_world``; the joints are unchanged.
+
+        Args:
+            translation_world: (dx, dy) [m], world frame.
+            yaw_rad: Rotation about the vertical [rad].
+            pivot_world: (x, y) [m] of the rotation's centre.
+        """
+        q = self.configuration.q.copy()
+        root = self._root
+        base = q[root]
+        c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+        px, py = float(pivot_world[0]), float(pivot_world[1])
+        rx, ry = base[0] - px, base[1] - py
+        base[0] = px + c * rx - s * ry + float(translation_world[0])
+        base[1] = py + s * rx + c * ry + float(translation_world[1])
+        turned = np.zeros(4)
+        mujoco.mju_mulQuat(
+            turned, np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)]), base[3:]
+        )
+        base[3:] = turned
+        q[root] = base
+        self.configuration.update(q)
+
+    def sole_pose_planar(self, side: str) -> tuple[float, float, float]:
+        """(x [m], y [m], yaw [rad]) of a sole site in the reference configuration."""
+        transform = self.configuration.get_transform_frame_to_world(
+            f"{side}_sole_link", "site"
+        ).as_matrix()
+        return (
+            float(transform[0, 3]),
+            float(transform[1, 3]),
+            float(np.arctan2(transform[1, 0], transform[0, 0])),
+        )
 
     def set_posture(self, qpos_robot: np.ndarray) -> None:
         """Set the posture task's reference (robot qpos)."""

@@ -102,6 +102,48 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    import numpy as np
+
+    from cocarry.runner import simulate
+    from cocarry.scenario.loader import load_scenario
+    from cocarry.simulation.human.partner_population import PartnerPopulation
+
+    base = load_scenario(args.scenario)
+    partners = list(PartnerPopulation().sample(base.human, args.partners, args.seed))
+    followers = ("passive", "proactive", "oracle")
+    rows: dict[str, list[dict]] = {f: [] for f in followers}
+    report = _progress("partners", args.quiet)
+    for i, human in enumerate(partners):
+        scenario = dataclasses.replace(base, human=human)
+        for follower in followers:
+            result = simulate(scenario, seed=args.seed + i, follower=follower, backend=args.backend)
+            rows[follower].append(result.summary)
+        if report is not None:
+            report((i + 1) / len(partners))
+    key = "robot_force_frontal_rms_N"
+    print(
+        f"{args.scenario}: {len(partners)} partners drawn with seed {args.seed} (PartnerPopulation)"
+    )
+    header = ("follower", "success", "collisions", "force RMS mean [N]", "worst [N]")
+    print(f"{header[0]:<10} {header[1]:>8} {header[2]:>11} {header[3]:>19} {header[4]:>10}")
+    for follower in followers:
+        forces = np.array([r[key] for r in rows[follower]])
+        success = np.mean([r["success"] for r in rows[follower]])
+        collisions = sum(r["collisions"] for r in rows[follower])
+        mean, worst = forces.mean(), forces.max()
+        print(f"{follower:<10} {success:8.2f} {collisions:11d} {mean:19.2f} {worst:10.2f}")
+    ratio = np.array(
+        [p[key] / q[key] for p, q in zip(rows["proactive"], rows["passive"], strict=True)]
+    )
+    print(
+        f"proactive / passive force, per partner: mean {ratio.mean():.2f}, worst {ratio.max():.2f}"
+    )
+    return 0
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
     from cocarry.analysis.figures import write_figures
     from cocarry.analysis.run_log import load_log
@@ -171,6 +213,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     common(p_cmp)
     p_cmp.set_defaults(func=cmd_compare)
+
+    p_eval = sub.add_parser(
+        "evaluate", help="passive, proactive and oracle over a population of simulated partners"
+    )
+    common(p_eval)
+    p_eval.add_argument("--partners", type=int, default=20, help="how many partners (default 20)")
+    p_eval.set_defaults(func=cmd_evaluate, seed=0)
 
     p_plot = sub.add_parser("plot", help="draw the figures of a saved log")
     p_plot.add_argument("log", type=Path, help="a log.parquet written by `cocarry run`")

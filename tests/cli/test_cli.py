@@ -63,3 +63,10 @@ def test_scenarios_and_schema_list(capsys):
     assert "two_doors" in capsys.readouterr().out
     assert main(["schema"]) == 0
     assert "| `X0_x` |" in capsys.readouterr().out
+
+
+def test_evaluate_over_a_partner_population(capsys):
+    assert main(["evaluate", "turn_in_place", "--partners", "2", "-q"]) == 0
+    out = capsys.readouterr().out
+    assert "2 partners drawn with seed 0" in out
+    assert "proactive / passive force, per partner" in out

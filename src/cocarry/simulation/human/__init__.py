@@ -5,6 +5,7 @@ from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.intention_script import IntentionScript
 from cocarry.simulation.human.intention_segment import IntentionSegment
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+from cocarry.simulation.human.partner_population import PartnerPopulation
 
 __all__ = [
     "GraspState",
@@ -13,4 +14,5 @@ __all__ = [
     "IntentionScript",
     "IntentionSegment",
     "PartnerModel",
+    "PartnerPopulation",
 ]

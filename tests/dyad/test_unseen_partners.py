@@ -10,7 +10,7 @@ from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from cocarry.simulation.human import PartnerPopulation
 
 
-@pytest.mark.parametrize("name", ["straight_walk", "walk_turn"])
+@pytest.mark.parametrize("name", ["two_doors", "straight_walk", "walk_turn"])
 def test_proactive_beats_passive_on_partners_it_was_not_tuned_on(name):
     base = load_scenario(name)
     for i, human in enumerate(PartnerPopulation().sample(base.human, 3, seed=2024)):

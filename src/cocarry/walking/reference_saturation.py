@@ -18,11 +18,18 @@ class ReferenceSaturation:
     A non-finite component is a fault: the whole reference is replaced by zero (the robot
     stops) and the fault is logged when it starts and when it clears.
 
+    A saturation episode is logged once when it starts and once when it ends; it ends after
+    the reference has stayed within the limits for ``release_ticks`` calls, so a reference
+    riding on a limit does not log every few ticks.
+
     Args:
         params: Walking parameters (velocity limits).
+        release_ticks: Calls within the limits that end a saturation episode.
     """
 
-    def __init__(self, params: WalkingParameters) -> None:
+    def __init__(self, params: WalkingParameters, release_ticks: int = 100) -> None:
+        self.release_ticks = release_ticks
+        self._within = [0, 0, 0]
         self.bounds = (
             (-params.max_backward_velocity_m_s, params.max_forward_velocity_m_s),
             (-params.max_lateral_velocity_m_s, params.max_lateral_velocity_m_s),
@@ -51,14 +58,17 @@ class ReferenceSaturation:
         out = []
         for i, (value, (lo, hi)) in enumerate(zip(values, self.bounds, strict=True)):
             clamped = min(max(value, lo), hi)
-            saturated = clamped != value
-            if saturated != self.saturated[i]:
-                if saturated:
+            if clamped != value:
+                self._within[i] = 0
+                if not self.saturated[i]:
                     logger.warning(
                         "reference %s = %.3f saturated to %.3f", _AXES[i], value, clamped
                     )
-                else:
+                    self.saturated[i] = True
+            elif self.saturated[i]:
+                self._within[i] += 1
+                if self._within[i] >= self.release_ticks:
                     logger.warning("reference %s back within limits (%.3f)", _AXES[i], value)
-                self.saturated[i] = saturated
+                    self.saturated[i] = False
             out.append(clamped)
         return (out[0], out[1], out[2])

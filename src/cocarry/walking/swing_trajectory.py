@@ -24,21 +24,29 @@ def quintic_step(
     """
     if time_left_s <= dt + 1e-12:
         zero = np.zeros_like(position)
-        return target.copy(), zero, zero.copy()
+        return np.array(target, dtype=float), zero, zero.copy()
     T = time_left_s
-    p0, v0, a0 = position, velocity, acceleration
-    d = target - p0 - v0 * T - a0 * T * T / 2
-    e = -v0 - a0 * T
-    f = -a0
-    # Solve for the cubic, quartic and quintic coefficients from the end conditions.
-    c3 = (10 * d - 4 * e * T + f * T * T / 2) / T**3
-    c4 = (-15 * d + 7 * e * T - f * T * T) / T**4
-    c5 = (6 * d - 3 * e * T + f * T * T / 2) / T**5
     t = dt
-    pos = p0 + v0 * t + a0 * t * t / 2 + c3 * t**3 + c4 * t**4 + c5 * t**5
-    vel = v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t**3 + 5 * c5 * t**4
-    acc = a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t**3
-    return pos, vel, acc
+    pos, vel, acc = [], [], []
+    # Per component on plain floats: three numbers at control rate.
+    for p0, v0, a0, p1 in zip(
+        np.asarray(position).tolist(),
+        np.asarray(velocity).tolist(),
+        np.asarray(acceleration).tolist(),
+        np.asarray(target).tolist(),
+        strict=True,
+    ):
+        d = p1 - p0 - v0 * T - a0 * T * T / 2
+        e = -v0 - a0 * T
+        f = -a0
+        # The cubic, quartic and quintic coefficients from the end conditions.
+        c3 = (10 * d - 4 * e * T + f * T * T / 2) / T**3
+        c4 = (-15 * d + 7 * e * T - f * T * T) / T**4
+        c5 = (6 * d - 3 * e * T + f * T * T / 2) / T**5
+        pos.append(p0 + v0 * t + a0 * t * t / 2 + c3 * t**3 + c4 * t**4 + c5 * t**5)
+        vel.append(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t**3 + 5 * c5 * t**4)
+        acc.append(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t**3)
+    return np.array(pos), np.array(vel), np.array(acc)
 
 
 class SwingTrajectory:

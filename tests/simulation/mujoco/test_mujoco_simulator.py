@@ -82,12 +82,6 @@ class PullingPartner(PartnerModel):
 
 
 # slow: about 3 s of wall time
-@pytest.mark.xfail(
-    strict=True,
-    reason="known issue 4 gap: standing with the admittance engaged, the robot takes small "
-    "corrective steps whose sway leaks into the sensed F_y and tau_z; the follower reads walk/"
-    "side cues and X moves up to 12 cm (docs/mujoco.md)",
-)
 def test_standing_with_the_admittance_engaged_10_s_is_stable() -> None:
     # the law engages at 2 s; the partner stands still, then pulls gently (3 N from 6 s:
     # X moves inside the dead-zone of the body regulator, so the robot does not step)
@@ -104,6 +98,10 @@ def test_standing_with_the_admittance_engaged_10_s_is_stable() -> None:
     assert frame["t"].iloc[-1] == pytest.approx(10.0, abs=0.01)
     assert frame["running"].iloc[-1] == 1.0
     assert (frame["primitive"].iloc[-100:] == "stop").all()
+    # X's compliant motion inside the dead-zones does not make the robot step
+    moving = ["walk", "side", "turn", "walk_turn"]
+    assert not frame.loc[frame["t"] > 2.0, "primitive"].isin(moving).any()
+    assert sim.walking.touchdowns == 0
     pelvis = sim.host.data.xpos[sim.host.scene.body_id("base_link")][2]
     assert pelvis > 0.9
     engaged = frame[frame["t"] > 2.0]
@@ -173,3 +171,11 @@ def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the hands follow X: the body keeps up with the partner
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     assert gap.max() < 0.1
+
+
+def test_invalid_regulator_feedforward_source_raises() -> None:
+    from cocarry.errors import InvalidParameter
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+
+    with pytest.raises(InvalidParameter, match="regulator_feedforward"):
+        MujocoSimulatorParameters.from_dict({"regulator_feedforward": "measured"})

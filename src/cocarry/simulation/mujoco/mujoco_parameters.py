@@ -206,6 +206,16 @@ class MujocoSimulatorParameters(Parameters):
         "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
+    regulator_feedforward: str = param(
+        "desired",
+        "-",
+        "Velocity fed forward by the body regulator: 'desired' the planner's dXd, 'admittance' "
+        "the admittance output's (estimated from successive X, as on the dyad backend). With "
+        "'admittance' the robot stood still stepped: X's compliant motion (mm/s, above the "
+        "pattern generator's 1 mm/s standing threshold, inside the dead-zones) went straight "
+        "to the MPC, the steps' sway leaked into F and the follower chattered (measured)",
+        choices=("desired", "admittance"),
+    )
     footstep_feedback: bool = param(
         False,
         "-",

@@ -222,12 +222,20 @@ class MujocoSimulator:
 
     # --- loop ----------------------------------------------------------------------------
 
-    def _walk(self, hands_target: np.ndarray) -> None:
+    def _walk(self, hands_target: np.ndarray, desired_velocity: np.ndarray) -> None:
         host = self.host
         data = host.data
+        # the feed-forward of the planned motion: inside the dead-zones the compliant motion
+        # of X about Xd does not make the robot step
+        feedforward = (
+            (float(desired_velocity[0]), float(desired_velocity[1]), float(desired_velocity[3]))
+            if self.parameters.regulator_feedforward == "desired"
+            else None
+        )
         reference = self.regulator.step(
             (float(hands_target[0]), float(hands_target[1]), float(hands_target[3])),
             self.walking_state,
+            feedforward,
         )
         measured_feet = {
             side: host.sole_pose_planar(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
@@ -300,7 +308,7 @@ class MujocoSimulator:
         out = self.controller.step(t, force, self.joystick)
         host.set_hands_middle_target(out.position)
         lap("controller")
-        self._walk(out.position)
+        self._walk(out.position, out.desired.velocity)
         lap("walking")
         grasp = self.grasp_state()
         if self.partner is not None:

@@ -16,6 +16,7 @@ from cocarry.analysis.log_schema import NUMERIC_NAMES, SCHEMA_VERSION, TEXT_NAME
 from cocarry.errors import LogFormatError
 
 _META_KEY = b"cocarry"
+_CHUNK = 256
 
 
 class RunRecorder:
@@ -38,31 +39,53 @@ class RunRecorder:
         self._values = np.full((max(capacity, 16), len(self.numeric)), np.nan)
         self._codes = np.zeros((max(capacity, 16), len(self.text)), dtype=np.int16)
         self._vocab: list[dict[str, int]] = [{} for _ in self.text]
+        self._pending: list[tuple[Sequence[float] | np.ndarray, list[int]]] = []
         self.rows = 0
 
     def append(self, values: Sequence[float] | np.ndarray, texts: Sequence[str]) -> None:
         """Add one row. A host whose robot has no legs may give only the columns before the
-        walking ones (and the texts before ``support_phase``): the rest is NaN / 'none'."""
-        if self.rows == len(self._values):
-            self._values = np.concatenate([self._values, np.full_like(self._values, np.nan)])
-            self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
-        if len(values) == len(self.numeric):
-            self._values[self.rows] = values
-        else:
-            self._values[self.rows, : len(values)] = values  # the rest stays NaN
-        codes = self._codes[self.rows]
+        walking ones (and the texts before ``support_phase``): the rest is NaN / 'none'.
+
+        Rows are buffered as lists and written into the arrays a chunk at a time: one row of
+        ~100 numbers per control tick costs less that way.
+        """
         if len(texts) < len(self.text):
             texts = (*texts, *("none",) * (len(self.text) - len(texts)))
-        for i, word in enumerate(texts):
-            vocab = self._vocab[i]
+        codes = []
+        for vocab, word in zip(self._vocab, texts, strict=True):
             code = vocab.get(word)
             if code is None:
                 code = vocab[word] = len(vocab)
-            codes[i] = code
+            codes.append(code)
+        # A copy: the caller may reuse its buffer before the chunk is written.
+        self._pending.append(
+            (values.tolist() if isinstance(values, np.ndarray) else list(values), codes)
+        )
         self.rows += 1
+        if len(self._pending) >= _CHUNK:
+            self._flush()
+
+    def _flush(self) -> None:
+        if not self._pending:
+            return
+        start = self.rows - len(self._pending)
+        needed = self.rows
+        while needed > len(self._values):
+            self._values = np.concatenate([self._values, np.full_like(self._values, np.nan)])
+            self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
+        width = len(self.numeric)
+        full = [v for v, _ in self._pending if len(v) == width]
+        if len(full) == len(self._pending):
+            self._values[start:needed] = full
+        else:
+            for k, (v, _) in enumerate(self._pending):
+                self._values[start + k, : len(v)] = v  # a short row leaves the rest NaN
+        self._codes[start:needed] = [c for _, c in self._pending]
+        self._pending.clear()
 
     def row(self, index: int) -> tuple[np.ndarray, tuple[str, ...]]:
         """Row ``index`` (negative from the end): a copy of its numbers and its texts."""
+        self._flush()
         i = index if index >= 0 else self.rows + index
         if not 0 <= i < self.rows:
             raise IndexError(f"row {index} of {self.rows}")
@@ -73,9 +96,11 @@ class RunRecorder:
         return self._values[i].copy(), tuple(texts)
 
     def last(self, name: str) -> float:
+        self._flush()
         return float(self._values[self.rows - 1, self.numeric.index(name)])
 
     def frame(self) -> pd.DataFrame:
+        self._flush()
         data: dict[str, Any] = {
             name: self._values[: self.rows, i] for i, name in enumerate(self.numeric)
         }

@@ -117,6 +117,10 @@ class DyadSimulator:
         self._colliding = False
         self._damping_xy = scenario.control.gains.damping_xy
         self._table_half = self.table.half_extents
+        self._robot_offset = scenario.robot.footprint_offset_m
+        self._robot_radius = scenario.robot.footprint_radius_m
+        self._partner_offset = scenario.human.footprint_offset_m
+        self._partner_radius = scenario.human.footprint_radius_m
 
     @property
     def time_s(self) -> float:
@@ -162,15 +166,15 @@ class DyadSimulator:
             self.walking_state = self.walker.step(reference)
             robot_body = tuple(self.walking_state.com_position[:2].tolist())
         else:
-            back = self.scenario.robot.footprint_offset_m
+            back = self._robot_offset
             robot_body = (px - back * ux, py - back * uy)
-        ahead = self.scenario.human.footprint_offset_m
+        ahead = self._partner_offset
         gx, gy = float(grasp_pose[0]), float(grasp_pose[1])
         human_body = (gx + ahead * ux, gy + ahead * uy)
         hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
-        hit_robot = self.world.circle_hits(robot_body, self.scenario.robot.footprint_radius_m)
+        hit_robot = self.world.circle_hits(robot_body, self._robot_radius)
         hit_human = self.partner is not None and self.world.circle_hits(
-            human_body, self.scenario.human.footprint_radius_m
+            human_body, self._partner_radius
         )
         colliding = hit_table or hit_robot or hit_human
         if colliding and not self._colliding:

@@ -21,17 +21,22 @@ class HandServo:
         self._filter = CriticallyDampedFilter(bandwidth, period_s, channels=4)
         self._filter.reset(np.asarray(initial_pose, dtype=float))
         self.acceleration = np.zeros(4)
-        self._period_s = period_s
+        self._inverse_period = 1.0 / period_s
+        self._rate = [0.0, 0.0, 0.0, 0.0]
 
         self.pose = np.array(initial_pose, dtype=float)
         self.velocity = np.zeros(4)
 
     def step(self, command: Vector) -> Vector:
-        previous_rate = self.velocity
+        previous_rate = self._rate
         y, dy = self._filter.step_values(command.tolist())
+        self._rate = dy
         self.pose = np.array(y)
         self.velocity = np.array(dy)
         # The mean acceleration over the period (the impulse the hands deliver per period);
         # the end-of-period sample would be biased against the motion by a staircase command.
-        self.acceleration = (self.velocity - previous_rate) / self._period_s
+        inverse = self._inverse_period
+        self.acceleration = np.array(
+            [(a - b) * inverse for a, b in zip(dy, previous_rate, strict=True)]
+        )
         return self.pose

@@ -59,14 +59,14 @@ class ImpedanceHuman(PartnerModel):
         self._leading = True
         self._role_seen = Role.FOLLOWER
         self._role_changed_at: float | None = None
-        self._follow_target = np.zeros(4)
+        self._follow_target = [0.0, 0.0, 0.0, 0.0]
         self._height = math.nan
         self._last_wrench = np.zeros(4)
         self._desired: list[float] = [0.0, 0.0, 0.0, 0.0]
         # A following partner smooths what it perceives before extrapolating it.
         self._smoothing = -math.expm1(-period_s / params.perception_smoothing_s)
-        self._velocity_estimate = np.zeros(4)
-        self._trend_estimate = np.zeros(4)
+        self._velocity_estimate = [0.0, 0.0, 0.0, 0.0]
+        self._trend_estimate = [0.0, 0.0, 0.0, 0.0]
 
     @property
     def leading(self) -> bool:
@@ -86,9 +86,9 @@ class ImpedanceHuman(PartnerModel):
             lead = self._role_seen != Role.LEADER
             if lead != self._leading:
                 self._leading = lead
-                self._follow_target = grasp.pose.copy()
-                self._velocity_estimate = grasp.velocity.copy()
-                self._trend_estimate = np.zeros(4)
+                self._follow_target = grasp.pose.tolist()
+                self._velocity_estimate = grasp.velocity.tolist()
+                self._trend_estimate = [0.0, 0.0, 0.0, 0.0]
 
     def _intended_grasp(self, time_s: float) -> tuple[list[float], list[float], list[float]]:
         """Intended pose, velocity and acceleration of the partner's grasp point."""
@@ -108,7 +108,8 @@ class ImpedanceHuman(PartnerModel):
         if math.isnan(self._height):
             self._height = float(grasp.pose[2])
         # Plain lists: this runs at control rate on a handful of numbers.
-        self._perceived.append((grasp.pose.tolist(), grasp.velocity.tolist()))
+        pose_now, vel_now = grasp.pose.tolist(), grasp.velocity.tolist()
+        self._perceived.append((pose_now, vel_now))
         pose_seen, vel_seen = self._perceived[0]
         self._update_role(time_s, robot_role, grasp)
         grip = min(max((time_s - p.grasp_time_s) / p.grasp_ramp_s, 0.0), 1.0)
@@ -121,19 +122,20 @@ class ImpedanceHuman(PartnerModel):
             k_xy, b_xy, k_yaw, b_yaw = p.stiffness_xy, p.damping_xy, p.stiffness_yaw, p.damping_yaw
             # The arm's viscosity is intrinsic (muscles, no delay); the position loop that
             # steers it towards the intention runs on what was perceived a delay ago.
-            vel_damped = grasp.velocity.tolist()
+            vel_damped = vel_now
             feedforward = (share * target_acc[0], share * target_acc[1])
         else:
             # Anticipate: extrapolate the perceived velocity by its (smoothed) trend.
-            previous = self._velocity_estimate.copy()
-            self._velocity_estimate += self._smoothing * (
-                np.asarray(vel_seen) - self._velocity_estimate
-            )
-            trend = (self._velocity_estimate - previous) / self.period_s
-            self._trend_estimate += self._smoothing * (trend - self._trend_estimate)
-            target_vel_a = self._velocity_estimate + p.anticipation_s * self._trend_estimate
-            self._follow_target = self._follow_target + target_vel_a * self.period_s
-            target, target_vel = self._follow_target.tolist(), target_vel_a.tolist()
+            a, dt, ahead = self._smoothing, self.period_s, p.anticipation_s
+            estimate, trend = self._velocity_estimate, self._trend_estimate
+            target_vel = []
+            for i in range(4):
+                previous = estimate[i]
+                estimate[i] = previous + a * (vel_seen[i] - previous)
+                trend[i] += a * ((estimate[i] - previous) / dt - trend[i])
+                target_vel.append(estimate[i] + ahead * trend[i])
+                self._follow_target[i] += target_vel[i] * dt
+            target = self._follow_target
             k_xy, b_xy = p.follower_stiffness_xy, p.follower_damping_xy
             k_yaw, b_yaw = p.follower_stiffness_yaw, p.follower_damping_yaw
             vel_damped = vel_seen
@@ -158,8 +160,8 @@ class ImpedanceHuman(PartnerModel):
         # The vertical arm is intrinsic (no delay): it carries its share of the weight.
         fz = (
             share * STANDARD_GRAVITY
-            + p.stiffness_z * (self._height - grasp.pose[2])
-            - p.damping_z * grasp.velocity[2]
+            + p.stiffness_z * (self._height - pose_now[2])
+            - p.damping_z * vel_now[2]
         )
         nx, ny, nz = self._noise.row()
         sigma = p.force_noise_std_n

@@ -153,11 +153,6 @@ def test_render_a_few_frames(tmp_path) -> None:
 
 
 # slow: about 4-6 s of wall time each
-@pytest.mark.xfail(
-    strict=True,
-    reason="known issue 4 gap: on the committed code the body lags X by up to 0.38 m in "
-    "straight_walk's 0.45 m/s segment (docs/mujoco.md)",
-)
 @pytest.mark.parametrize("name", ["straight_walk"])
 def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the whole scenario: the table ends in the goal, no fall, no drop, no collision

@@ -217,10 +217,11 @@ class MujocoSimulatorParameters(Parameters):
         choices=("desired", "admittance"),
     )
     footstep_feedback: bool = param(
-        False,
+        True,
         "-",
         "Re-anchor the pattern generator's feet (and the IK's frame) on the measured feet at "
-        "each touchdown",
+        "each touchdown; off, the real base drifted 8 cm from the IK's over straight_walk and "
+        "the hands lagged X by 0.11 m (measured)",
     )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0

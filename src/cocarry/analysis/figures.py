@@ -40,6 +40,19 @@ def _mark_switches(ax: plt.Axes, frame: pd.DataFrame) -> None:
         ax.text(t, ax.get_ylim()[1], " role switch", va="top", fontsize=8)
 
 
+def _save(fig: plt.Figure, path: Path) -> None:
+    _save(fig, path)
+
+
+def _finish_top_view(ax: plt.Axes, title: str, legend_loc: str = "best") -> None:
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title)
+    ax.legend(loc=legend_loc, fontsize=8)
+    ax.autoscale_view()
+
+
 def draw_world(ax: plt.Axes, walls: Sequence[Wall], doors: Sequence[Door]) -> None:
     """Walls as filled rectangles, doors labelled."""
     for w in walls:
@@ -105,15 +118,8 @@ def trajectory_figure(
     for t in switches:
         row = run[run["t"] >= t].iloc[0]
         ax.plot(row["X_x"], row["X_y"], "s", color="k", mfc="none", label="role switch")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title("Object trajectory: X and Xd (cf. Fig. 5)")
-    ax.legend(loc="best", fontsize=8)
-    ax.autoscale_view()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _finish_top_view(ax, "Object trajectory: X and Xd (cf. Fig. 5)")
+    _save(fig, path)
 
 
 def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
@@ -129,9 +135,7 @@ def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
         ax.grid(alpha=0.3)
         _mark_switches(ax, run)
     a1.set_title("Object velocity on the robot's frontal axis (cf. Fig. 6)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def force_figure(frame: pd.DataFrame, path: Path) -> None:
@@ -146,9 +150,7 @@ def force_figure(frame: pd.DataFrame, path: Path) -> None:
     ax.legend(fontsize=8)
     _mark_switches(ax, run)
     ax.set_title("Force applied by the robot on the frontal axis (cf. Fig. 7)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
@@ -181,9 +183,7 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
     ax.set_xlabel("t (s)")
     _mark_switches(ax, frame)
     ax.set_title("Primitive timeline")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def _footprints(frame: pd.DataFrame, side: str) -> list[tuple[float, float, float]]:
@@ -225,15 +225,8 @@ def walking_figure(
     ax.plot(frame["zmp_x"], frame["zmp_y"], color="#2ca02c", lw=0.6, label="ZMP")
     ax.plot(frame["com_x"], frame["com_y"], "k-", lw=1.2, label="CoM")
     ax.plot(frame["hands_x"], frame["hands_y"], ":", color="#ff7f0e", lw=1.2, label="hands X")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title("Walking: footsteps, CoM and ZMP")
-    ax.legend(loc="best", fontsize=8)
-    ax.autoscale_view()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _finish_top_view(ax, "Walking: footsteps, CoM and ZMP")
+    _save(fig, path)
     return True
 
 

@@ -41,7 +41,9 @@ def _mark_switches(ax: plt.Axes, frame: pd.DataFrame) -> None:
 
 
 def _save(fig: plt.Figure, path: Path) -> None:
-    _save(fig, path)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def _finish_top_view(ax: plt.Axes, title: str, legend_loc: str = "best") -> None:

@@ -46,12 +46,12 @@ def _save(fig: plt.Figure, path: Path) -> None:
     plt.close(fig)
 
 
-def _finish_top_view(ax: plt.Axes, title: str, legend_loc: str = "best") -> None:
+def _finish_top_view(ax: plt.Axes, title: str) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title)
-    ax.legend(loc=legend_loc, fontsize=8)
+    ax.legend(loc="best", fontsize=8)
     ax.autoscale_view()
 
 

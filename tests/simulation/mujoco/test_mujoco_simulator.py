@@ -152,8 +152,8 @@ def test_render_a_few_frames(tmp_path) -> None:
     assert rendered.video_path.stat().st_size > 0
 
 
-# slow: about 4-6 s of wall time each
-@pytest.mark.parametrize("name", ["straight_walk"])
+# slow: about 5 s (straight_walk) and 12 s (two_doors) of wall time
+@pytest.mark.parametrize("name", ["straight_walk", "two_doors"])
 def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the whole scenario: the table ends in the goal, no fall, no drop, no collision
     sim = MujocoSimulator(load_scenario(name))

@@ -223,6 +223,13 @@ class MujocoSimulatorParameters(Parameters):
         "each touchdown; off, the real base drifted 8 cm from the IK's over straight_walk and "
         "the hands lagged X by 0.11 m (measured)",
     )
+    footstep_feedback_max_correction_m: float | None = param(
+        0.02,
+        "m",
+        "Bound of the feedback's horizontal correction per touchdown (measured foot minus the "
+        "IK's); None: unbounded",
+        gt=0.0,
+    )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0
     )

@@ -238,7 +238,7 @@ class MujocoSimulator:
             feedforward,
         )
         measured_feet = {
-            side: host.sole_pose_planar(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
+            side: self._fed_back_foot(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
         }
         touchdowns = self.walking.touchdowns
         state = self.walking.step(
@@ -275,6 +275,24 @@ class MujocoSimulator:
         host.set_sole_targets(
             transform(left[:3], float(left[3])), transform(right[:3], float(right[3]))
         )
+
+    def _fed_back_foot(self, side: str) -> tuple[float, float, float]:
+        """The measured foot, moved at most ``footstep_feedback_max_correction_m`` from the IK's.
+
+        A large correction in one touchdown left the planned CoM outside the re-anchored
+        support and the MPC infeasible (measured on stop_and_go); the drift it corrects grows
+        by 1-2 cm per step, so a bounded correction per step still keeps up with it.
+        """
+        mx, my, myaw = self.host.sole_pose_planar(side)
+        limit = self.parameters.footstep_feedback_max_correction_m
+        if limit is None:
+            return (mx, my, myaw)
+        ix, iy, _ = self.host.ik.sole_pose_planar(side)
+        dx, dy = mx - ix, my - iy
+        norm = math.hypot(dx, dy)
+        if norm > limit:
+            dx, dy = dx * limit / norm, dy * limit / norm
+        return (ix + dx, iy + dy, myaw)
 
     def _reanchor_ik(self, measured_feet: dict[FootSide, tuple[float, float, float]]) -> None:
         # the IK's world frame moved onto the real one at the landed foot, so that the feet

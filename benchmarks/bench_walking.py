@@ -1,17 +1,23 @@
 """Benchmark of the walking MPC: build and solve time per 0.1 s sample, and a solver comparison.
 
-Run: ``uv run python benchmarks/bench_walking.py`` (``--quick`` for a short run).
+Run: ``OMP_NUM_THREADS=1 uv run python benchmarks/bench_walking.py`` (``--quick`` for a short
+run).
 
 The generator walks through seeded random reference sequences (velocity steps, turns, starts
-and stops, values beyond the limits) at 200 Hz. For every MPC sample it records the time to
-build the QP (support preview, footstep orientation QP, matrices) and to solve it. Then the
-recorded QPs are solved again by each backend, warm-started like in the generator where the
-backend allows it, and compared with DAQP's solution.
+and stops, values beyond the limits) at 200 Hz. Only the public API is used: every
+``step()`` is timed; on the ticks that start an MPC sample the walking state reports the
+MPC's build and solve times (``mpc_build_time_s``, ``mpc_solve_time_s``), the rest of that
+tick is the timing, the support preview and the orientation QP; the other ticks are the
+interpolation (CoM integration, swing foot, the walking state). The QP of each sample
+(``WalkingMPC.last_qp``, with its warm start and solution) is then solved again by each
+backend, warm-started like in the generator where the backend allows it, and compared with
+the generator's solution.
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
 import time
 from dataclasses import dataclass
 
@@ -38,53 +44,50 @@ def _references(rng: np.random.Generator, duration_s: float) -> list[tuple[float
 
 @dataclass
 class Recorded:
-    """One MPC sample: its QP, the warm start used, DAQP's solution and the timings."""
+    """One MPC sample: its QP, the warm start used, the generator's jerks and the timings."""
 
     qp: WalkingQP
     warm: np.ndarray | None
     x: np.ndarray
-    preview_s: float
+    sample_s: float
     build_s: float
     solve_s: float
 
 
-def _record(seeds: list[int], duration_s: float) -> tuple[list[Recorded], int]:
+def _record(seeds: list[int], duration_s: float) -> tuple[list[Recorded], list[float], int]:
+    """The samples, the step() time of the other (interpolation) ticks, the failed solves."""
     records: list[Recorded] = []
+    ticks: list[float] = []
     failures = 0
+    clock = time.perf_counter
     for seed in seeds:
         gen = WalkingPatternGenerator(WalkingParameters(), CONTROL_PERIOD_S)
-        mpc = gen.mpc
-        solve = mpc.solve
-        sample_start = [0.0]
-        original_sample = gen._sample
-
-        def timed_sample(reference, _orig=original_sample, _start=sample_start):  # type: ignore[no-untyped-def]
-            _start[0] = time.perf_counter()
-            _orig(reference)
-
-        def recording_solve(  # type: ignore[no-untyped-def]
-            com_x, com_y, preview, vref, _solve=solve, _mpc=mpc, _start=sample_start
-        ):
-            t_preview = time.perf_counter() - _start[0]
-            warm = _mpc._warm_start(preview)
-            solution = _solve(com_x, com_y, preview, vref)
-            qp = _mpc.build(com_x, com_y, preview, vref)
-            N, m = _mpc.N, qp.n_footsteps
-            x = np.concatenate([solution.jerk[:, 0], solution.jerk[:, 1], np.zeros(2 * m)])
-            if m:
-                for var, j in enumerate(preview.variable_landings):
-                    x[2 * N + var], x[2 * N + m + var] = solution.landing_xy[j]
+        mpc, per_sample = gen.mpc, gen.ticks_per_sample
+        last = None
+        for i, ref in enumerate(_references(np.random.default_rng(seed), duration_s)):
+            t0 = clock()
+            state = gen.step(ref)
+            elapsed = clock() - t0
+            if i % per_sample:
+                ticks.append(elapsed)
+                continue
+            solution = mpc.last_solution
+            if solution is None or solution is last or mpc.last_qp is None:
+                continue  # no MPC solve in this sample (a failed orientation QP)
+            last = solution
+            x = np.concatenate([solution.jerk[:, 0], solution.jerk[:, 1]])
             records.append(
-                Recorded(qp, warm, x, t_preview, solution.build_time_s, solution.solve_time_s)
+                Recorded(
+                    mpc.last_qp,
+                    mpc.last_warm_start,
+                    x,
+                    elapsed,
+                    state.mpc_build_time_s,
+                    state.mpc_solve_time_s,
+                )
             )
-            return solution
-
-        gen._sample = timed_sample  # type: ignore[method-assign]
-        mpc.solve = recording_solve  # type: ignore[method-assign]
-        for ref in _references(np.random.default_rng(seed), duration_s):
-            gen.step(ref)
         failures += gen.failures
-    return records, failures
+    return records, ticks, failures
 
 
 def _stats(values_s: list[float]) -> str:
@@ -123,29 +126,34 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser.add_argument("--quick", action="store_true", help="one short sequence")
     args = parser.parse_args(argv)
     seeds, duration = ([0], 20.0) if args.quick else ([0, 1, 2, 3, 4], 60.0)
-    records, failures = _record(seeds, duration)
+    logging.getLogger("cocarry.walking").setLevel(logging.ERROR)  # saturation warnings
+    records, ticks, failures = _record(seeds, duration)
     # Timings of the first samples include warm-up (imports, caches): drop the first ten.
     body = records[10:]
-    total = [r.preview_s + r.build_s + r.solve_s for r in body]
+    total = [r.sample_s for r in body]
     mpc_build = [r.build_s for r in body]
     mpc_solve = [r.solve_s for r in body]
     mpc_total = [b + s for b, s in zip(mpc_build, mpc_solve, strict=True)]
+    rest = [t - m for t, m in zip(total, mpc_total, strict=True)]
     print(f"walking MPC benchmark: {len(body)} samples, {failures} failed solves")
     print("  per 0.1 s sample, from Python (QP: 2N + 2m variables, N = 16):")
     print(f"  MPC build + solve        {_stats(mpc_total)}")
     print(f"    MPC build (matrices)   {_stats(mpc_build)}")
     print(f"    MPC solve (DAQP)       {_stats(mpc_solve)}")
-    print(f"  timing, preview, yaw QP  {_stats([r.preview_s for r in body])}")
-    print(f"  whole sample             {_stats(total)}")
+    print(f"  timing, preview, yaw QP  {_stats(rest)}")
+    print(f"  whole sample tick        {_stats(total)}")
+    print(f"  per 5 ms tick otherwise  {_stats(ticks)}   ({len(ticks)} ticks, interpolation)")
     print("  solver comparison on the recorded QPs (solve only):")
     figures = {
         "mpc_total_median_s": float(np.median(mpc_total)),
         "mpc_total_p99_s": float(np.percentile(mpc_total, 99)),
         "mpc_total_max_s": float(np.max(mpc_total)),
         "sample_median_s": float(np.median(total)),
+        "tick_median_s": float(np.median(ticks)),
+        "tick_p99_s": float(np.percentile(ticks, 99)),
     }
     for label, times, fails, worst in _compare(body):
-        print(f"    {label:26s} {_stats(times)}   failed {fails}   max |jerk - daqp| {worst:.1e}")
+        print(f"    {label:26s} {_stats(times)}   failed {fails}   max |jerk - gen| {worst:.1e}")
         figures[f"{label.split()[0]}_{'warm' if 'warm' in label else 'cold'}_median_s"] = float(
             np.median(times)
         )

@@ -36,6 +36,49 @@ class WalkingQP:
     n_footsteps: int
 
 
+#: Constraint matrices kept (one per support pattern and yaws; cleared when full).
+_CACHE_SIZE = 64
+
+
+@dataclass(frozen=True)
+class _ZmpPattern:
+    """The yaw-free part of the ZMP rows of one support pattern (see ``_zmp_pattern``).
+
+    Attributes:
+        M: (n_zmp + 1, 2, n) each instant's ZMP minus its centre (the last: the capture
+            point of t_N), x then y, in the QP variables (read-only).
+        rows: Instant of each row pair (N for the capture point), or None when the pairs
+            are the N instants in order.
+        n_zmp: Number of ZMP row pairs.
+    """
+
+    M: FloatArray
+    rows: NDArray[np.int64] | None
+    n_zmp: int
+
+
+@dataclass(frozen=True)
+class _ConstraintMatrix:
+    """The cached, state-independent part of the constraints of one support geometry.
+
+    Attributes:
+        A: The constraint matrix (read-only).
+        R: (n_zmp + 1, 2, 2) rotation into each ZMP row pair's frame (the last: the
+            capture point's).
+        extra_rows: Instant of each ZMP row pair (N for the capture point), or None when the
+            pairs are the N instants in order.
+        n_zmp: Number of ZMP row pairs.
+        kinematic: (landing variable, parent foothold, cos and sin of the parent's yaw) per
+            free landing.
+    """
+
+    A: FloatArray
+    R: FloatArray
+    extra_rows: NDArray[np.int64] | None
+    n_zmp: int
+    kinematic: tuple[tuple[int, int, float, float], ...]
+
+
 @dataclass(frozen=True)
 class MPCSolution:
     """Result of one MPC sample.
@@ -120,9 +163,50 @@ class WalkingMPC:
         self._Qper = ap * (
             np.outer(self.Pvu[-1], self.Pvu[-1]) + w2 * np.outer(self._Pau[-1], self._Pau[-1])
         )
-        self._hessians: dict[tuple[object, ...], tuple[FloatArray, FloatArray]] = {}
+        # The gradient of the jerks and the ZMP offsets E = Pzs x0 - centre in one product,
+        # G_all @ S, S = [x0 (3); Vref (N); centre (N); R c_d0; R c_dd0] with the two axes as
+        # columns (the last two rows only in steady walking). Rows 0..N-1 give the jerk
+        # gradient, rows N..2N-1 give E, row 2N the capture point of t_N, xi_s x0.
+        self._n_stack = 3 + 2 * N + 2
+        self._gradient_maps = {periodic: self._gradient_map(periodic) for periodic in (False, True)}
+        # The ZMP rows' jerk matrix with the capture point's as a last row (instant N).
+        self._Pz_xi = np.vstack([self.Pzu, self._xi_u])
+        self._Pz_xi.setflags(write=False)
+        self._all_instants = np.arange(N + 1)
+        self._hessians: dict[tuple[object, ...], tuple[FloatArray, FloatArray, FloatArray]] = {}
+        self._constraints: dict[tuple[object, ...], _ConstraintMatrix] = {}
+        self._zmp_patterns: dict[tuple[object, ...], _ZmpPattern] = {}
         self._previous_jerk: FloatArray | None = None
         self._previous_steps: dict[int, tuple[float, float]] = {}
+        #: The last solve's QP, its warm start and its solution (for inspection and the
+        #: benchmark's solver comparison); None before the first solve.
+        self.last_qp: WalkingQP | None = None
+        self.last_warm_start: FloatArray | None = None
+        self.last_solution: MPCSolution | None = None
+
+    def _gradient_map(self, periodic: bool) -> FloatArray:
+        """(2N + 1, K) map of the stacked inputs to [jerk gradient; ZMP offsets; xi_N]."""
+        N, p = self.N, self.params
+        K = self._n_stack
+        G = np.zeros((2 * N + 1, K))
+        Gm = self._mean_weight[periodic] * self._mean_row
+        # a Pvu' (Pvs x0 - Vref) + c Pzu' (Pzs x0 - centre) + Gm (mean_state x0 - mean(Vref)).
+        G[:N, :3] = self._Gv @ self.Pvs + self._Gz @ self.Pzs + np.outer(Gm, self._mean_state)
+        G[:N, 3 : 3 + N] = -self._Gv - np.outer(Gm, np.full(N, 1.0 / N))
+        G[:N, 3 + N : 3 + 2 * N] = -self._Gz
+        if periodic:
+            ap = p.periodicity_weight
+            w2 = 1.0 / self.lipm.omega_rad_s**2
+            # ap Pvu[-1] (Pvs[-1] x0 - R c_d0) + ap w2 Pau[-1] (Pas[-1] x0 - R c_dd0).
+            G[:N, :3] += ap * np.outer(self.Pvu[-1], self.Pvs[-1])
+            G[:N, :3] += ap * w2 * np.outer(self._Pau[-1], self._Pas[-1])
+            G[:N, K - 2] = -ap * self.Pvu[-1]
+            G[:N, K - 1] = -ap * w2 * self._Pau[-1]
+        G[N : 2 * N, :3] = self.Pzs
+        G[N : 2 * N, 3 + N : 3 + 2 * N] = -np.eye(N)
+        G[2 * N, :3] = self._xi_s  # the capture point of t_N (its offset is subtracted later)
+        G.setflags(write=False)
+        return G
 
     def reset_warm_start(self) -> None:
         """Forget the previous solution."""
@@ -140,8 +224,11 @@ class WalkingMPC:
             and self.params.periodicity_weight > 0
         )
 
-    def _hessian(self, preview: SupportPreview) -> tuple[FloatArray, FloatArray]:
-        periodic = self.is_periodic(preview)
+    def _hessian(
+        self, preview: SupportPreview, periodic: bool
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """H, the centre weights V and -c V (the map of the ZMP offsets to the footstep
+        gradient), cached by the pattern of support feet."""
         key = (preview.n_footsteps, periodic, preview.centre_weight.tobytes())
         cached = self._hessians.get(key)
         if cached is not None:
@@ -162,10 +249,124 @@ class WalkingMPC:
             H[j, f] = Qjf
             H[f, j] = Qjf.T
             H[f, f] = Qff
-        H.setflags(write=False)
-        V.setflags(write=False)
-        self._hessians[key] = (H, V)
-        return H, V
+        cV = -c * V
+        for array in (H, V, cV):
+            array.setflags(write=False)
+        self._hessians[key] = (H, V, cV)
+        return H, V, cV
+
+    def _zmp_pattern(self, preview: SupportPreview) -> _ZmpPattern:
+        """The yaw-free part of the ZMP and capture-point rows, cached by support pattern.
+
+        Each ZMP row pair bounds the ZMP of one instant in one frame: every instant in its
+        polygon's frame, then the sliding double-support boxes in the old foot's frame. The
+        capture-point rows of t_N have the same structure (jerk row xi_u, footstep row the
+        terminal weights, offset xi_N - centre): they are one more instant, the last one.
+        """
+        key = (
+            preview.n_footsteps,
+            preview.centre_weight.tobytes(),
+            preview.extra_instant.tobytes(),
+            preview.terminal_weight.tobytes(),
+        )
+        cached = self._zmp_patterns.get(key)
+        if cached is not None:
+            return cached
+        N, m = self.N, preview.n_footsteps
+        n = 2 * N + 2 * m
+        V = preview.centre_weight
+        extra = preview.extra_instant
+        n_z = N + len(extra)
+        if len(extra):
+            rows = np.concatenate([self._all_instants[:N], extra, self._all_instants[N:]])
+            rows.setflags(write=False)
+            Pz = self._Pz_xi[rows]
+        else:
+            rows, Pz = None, self._Pz_xi
+        Vz = np.vstack([V, V[extra], preview.terminal_weight[None, :]])
+        # M[k] = [[Pz_k, 0, -V_k, 0], [0, Pz_k, 0, -V_k]]: the ZMP (or xi) of instant k
+        # minus its polygon's centre, along x then y, in the variables [jerk x, jerk y, f x,
+        # f y]. The rows in a frame of yaw theta are then R(theta)' M[k].
+        M = np.zeros((n_z + 1, 2, n))
+        M[:, 0, :N] = Pz
+        M[:, 1, N : 2 * N] = Pz
+        M[:, 0, 2 * N : 2 * N + m] = -Vz
+        M[:, 1, 2 * N + m :] = -Vz
+        M.setflags(write=False)
+        entry = _ZmpPattern(M, rows, n_z)
+        if len(self._zmp_patterns) >= _CACHE_SIZE:
+            self._zmp_patterns.clear()
+        self._zmp_patterns[key] = entry
+        return entry
+
+    def _constraint_matrix(self, preview: SupportPreview) -> _ConstraintMatrix:
+        """The constraint matrix, cached: it depends on the yaws and the support pattern only
+        (not on the CoM state, the reference or the feet positions), which repeat in straight
+        walking and while standing."""
+        key = (
+            preview.n_footsteps,
+            preview.centre_weight.tobytes(),
+            preview.polygon_yaw.tobytes(),
+            preview.extra_instant.tobytes(),
+            preview.extra_yaw.tobytes(),
+            preview.terminal_yaw,
+            preview.terminal_weight.tobytes(),
+            preview.kinematic_pairs,
+            preview.foothold_yaw.tobytes(),
+            preview.foothold_var.tobytes(),
+        )
+        cached = self._constraints.get(key)
+        if cached is not None:
+            return cached
+        N, m = self.N, preview.n_footsteps
+        n = 2 * N + 2 * m
+        pattern = self._zmp_pattern(preview)
+        n_z = pattern.n_zmp
+        yaws = np.empty(n_z + 1)
+        yaws[:N] = preview.polygon_yaw
+        yaws[N:n_z] = preview.extra_yaw
+        yaws[n_z] = preview.terminal_yaw
+        n_kin = len(preview.kinematic_pairs)
+        n_rows = 2 * n_z + 2 * n_kin + 2
+        A = np.zeros((n_rows, n))
+        # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
+        # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk. R[k] rotates
+        # world vectors into the frame of row pair k: rows u (along the frame's x) and v
+        # (along its y) are R[k] M[k]; their offsets are R[k] E_k.
+        R = np.empty((n_z + 1, 2, 2))
+        np.cos(yaws, out=R[:, 0, 0])
+        np.sin(yaws, out=R[:, 0, 1])
+        np.negative(R[:, 0, 1], out=R[:, 1, 0])
+        R[:, 1, 1] = R[:, 0, 0]
+        Z = R @ pattern.M  # (n_z + 1, 2, n)
+        A[: 2 * n_z].reshape(2, n_z, n)[...] = Z[:n_z].transpose(1, 0, 2)
+        A[n_rows - 2 :] = Z[n_z]
+        # Herdt 2010, Sec. III (footstep constraints): each landing inside the kinematic
+        # polygon of the previous foot, in that foot's frame.
+        kinematic = []
+        row = 2 * n_z
+        for var, parent in preview.kinematic_pairs:
+            yaw = float(preview.foothold_yaw[parent])
+            cp, sp = math.cos(yaw), math.sin(yaw)
+            pvar = int(preview.foothold_var[parent])
+            A[row, 2 * N + var] = cp
+            A[row, 2 * N + m + var] = sp
+            A[row + 1, 2 * N + var] = -sp
+            A[row + 1, 2 * N + m + var] = cp
+            if pvar >= 0:
+                A[row, 2 * N + pvar] -= cp
+                A[row, 2 * N + m + pvar] -= sp
+                A[row + 1, 2 * N + pvar] += sp
+                A[row + 1, 2 * N + m + pvar] -= cp
+            kinematic.append((var, parent, cp, sp))
+            row += 2
+        for array in (A, R):
+            array.setflags(write=False)
+        entry = _ConstraintMatrix(A, R, pattern.rows, n_z, tuple(kinematic))
+        if len(self._constraints) >= _CACHE_SIZE:
+            self._constraints.clear()
+        self._constraints[key] = entry
+        return entry
 
     def build(
         self,
@@ -176,6 +377,14 @@ class WalkingMPC:
     ) -> WalkingQP:
         """The QP of this sample.
 
+        The parts that do not depend on the CoM state and the reference are precomputed
+        (the gradient's map of the state and references) or cached (the Hessian per support
+        pattern, the constraint matrix per support pattern and yaws); each sample computes
+        the gradient and the bounds, with no loop over the horizon. The returned ``H`` and
+        ``A`` may be shared with later samples: they are read-only.
+        ``tests/walking/reference_build.py`` keeps a plain assembly that this one is checked
+        against.
+
         Args:
             com_x: CoM state along x (position [m], velocity [m/s], acceleration [m/s^2]).
             com_y: Same along y.
@@ -185,107 +394,62 @@ class WalkingMPC:
         """
         p = self.params
         N = self.N
-        H, V = self._hessian(preview)
+        periodic = self.is_periodic(preview)
+        H, _, cV = self._hessian(preview, periodic)
         m = preview.n_footsteps
         n = 2 * N + 2 * m
-        Pzu = self.Pzu
-        ex = self.Pzs @ com_x - preview.centre_offset[:, 0]
-        ey = self.Pzs @ com_y - preview.centre_offset[:, 1]
-        g = np.empty(n)
-        periodic = self.is_periodic(preview)
-        Gm = self._mean_weight[periodic] * self._mean_row
-        mean_ref = reference_velocity_world.mean(axis=0)
-        g[:N] = (
-            self._Gv @ (self.Pvs @ com_x - reference_velocity_world[:, 0])
-            + self._Gz @ ex
-            + Gm * (self._mean_state @ com_x - mean_ref[0])
-        )
-        g[N : 2 * N] = (
-            self._Gv @ (self.Pvs @ com_y - reference_velocity_world[:, 1])
-            + self._Gz @ ey
-            + Gm * (self._mean_state @ com_y - mean_ref[1])
-        )
-        if periodic:
-            ap = p.periodicity_weight
-            w2 = 1.0 / self.lipm.omega_rad_s**2
-            turn = float(
-                np.arctan2(reference_velocity_world[-1, 1], reference_velocity_world[-1, 0])
-            )
-            turn -= float(
-                np.arctan2(reference_velocity_world[0, 1], reference_velocity_world[0, 0])
-            )
-            cr, sr = math.cos(turn), math.sin(turn)
-            v0 = np.array([com_x[1], com_y[1]])
-            a0 = np.array([com_x[2], com_y[2]])
-            v_target = (cr * v0[0] - sr * v0[1], sr * v0[0] + cr * v0[1])
-            a_target = (cr * a0[0] - sr * a0[1], sr * a0[0] + cr * a0[1])
-            for axis, com in enumerate((com_x, com_y)):
-                j = slice(axis * N, (axis + 1) * N)
-                g[j] += ap * self.Pvu[-1] * (self.Pvs[-1] @ com - v_target[axis])
-                g[j] += ap * w2 * self._Pau[-1] * (self._Pas[-1] @ com - a_target[axis])
-        cV = -p.zmp_centring_weight * V.T
-        g[2 * N : 2 * N + m] = cV @ ex
-        g[2 * N + m :] = cV @ ey
+        vref = reference_velocity_world
 
-        n_kin = len(preview.kinematic_pairs)
-        n_cap = 2
-        # Each ZMP row pair bounds the ZMP of one instant in one frame: every instant in its
-        # polygon's frame, then the sliding double-support boxes in the old foot's frame.
-        inst = np.concatenate([np.arange(N), preview.extra_instant])
-        yaws = np.concatenate([preview.polygon_yaw, preview.extra_yaw])
-        half = preview.half_extent[inst]
-        n_z = len(inst)
-        n_rows = 2 * n_z + 2 * n_kin + n_cap
-        A = np.zeros((n_rows, n))
+        # Herdt 2010, Sec. III (cost), gradient: the jerk part, the ZMP offsets
+        # E = Pzs x0 - centre and the capture point xi_N in one product (see _gradient_map).
+        K = self._n_stack
+        stack = np.empty((K, 2))
+        stack[0:3, 0] = com_x
+        stack[0:3, 1] = com_y
+        stack[3 : 3 + N] = vref
+        stack[3 + N : 3 + 2 * N] = preview.centre_offset
+        if periodic:
+            # The CoM velocity and acceleration of now, turned by the previewed turn.
+            turn = math.atan2(vref[-1, 1], vref[-1, 0]) - math.atan2(vref[0, 1], vref[0, 0])
+            cr, sr = math.cos(turn), math.sin(turn)
+            vx, vy, ax, ay = float(com_x[1]), float(com_y[1]), float(com_x[2]), float(com_y[2])
+            stack[K - 2] = (cr * vx - sr * vy, sr * vx + cr * vy)
+            stack[K - 1] = (cr * ax - sr * ay, sr * ax + cr * ay)
+        else:
+            stack[K - 2 :] = 0.0
+        out = self._gradient_maps[periodic] @ stack
+        out[2 * N] -= preview.terminal_offset  # xi_N minus the centre of its polygon
+        g = np.empty(n)
+        g[: 2 * N].reshape(2, N)[...] = out[:N].T
+        if m:
+            np.matmul(out[N : 2 * N].T, cV, out=g[2 * N :].reshape(2, m))
+
+        cm = self._constraint_matrix(preview)
+        A, R, n_z = cm.A, cm.R, cm.n_zmp
+        n_rows = A.shape[0]
         lower = np.empty(n_rows)
         upper = np.empty(n_rows)
-        C = np.cos(yaws)[:, None]
-        S = np.sin(yaws)[:, None]
-        # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
-        # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk.
-        Pz, Vz = Pzu[inst], V[inst]
-        CP, SP, CV, SV = C * Pz, S * Pz, C * Vz, S * Vz
-        fx, fy = slice(2 * N, 2 * N + m), slice(2 * N + m, n)
-        u_rows, v_rows = slice(0, n_z), slice(n_z, 2 * n_z)
-        A[u_rows, :N] = CP
-        A[u_rows, N : 2 * N] = SP
-        A[u_rows, fx] = -CV
-        A[u_rows, fy] = -SV
-        A[v_rows, :N] = -SP
-        A[v_rows, N : 2 * N] = CP
-        A[v_rows, fx] = SV
-        A[v_rows, fy] = -CV
-        c, s = C[:, 0], S[:, 0]
-        exi, eyi = ex[inst], ey[inst]
-        const_u = c * exi + s * eyi
-        const_v = c * eyi - s * exi
-        hx, hy = half[:, 0], half[:, 1]
-        lower[u_rows] = -hx - const_u
-        upper[u_rows] = hx - const_u
-        lower[v_rows] = -hy - const_v
-        upper[v_rows] = hy - const_v
+        # ZMP rows: -half <= R (Pzu jerk - V f) + R E <= half.
+        if cm.extra_rows is None:
+            Ez = out[N:]
+            halfT = preview.half_extent.T
+        else:
+            Ez = out[N + cm.extra_rows]
+            halfT = preview.half_extent[cm.extra_rows[:n_z]].T
+        const = (R @ Ez[:, :, None])[:, :, 0].T  # (2, n_z + 1): R[k] E_k, u then v
+        np.subtract(-halfT, const[:, :n_z], out=lower[: 2 * n_z].reshape(2, n_z))
+        np.subtract(halfT, const[:, :n_z], out=upper[: 2 * n_z].reshape(2, n_z))
 
-        # Herdt 2010, Sec. III (footstep constraints): each landing inside the kinematic
-        # polygon of the previous foot, in that foot's frame.
+        # Footstep rows: the landing in the kinematic box of its previous foot (whose
+        # constant position shifts the bounds).
         row = 2 * n_z
-        for var, parent in preview.kinematic_pairs:
-            landing = preview.landings[preview.variable_landings[var]]
-            yaw = preview.foothold_yaw[parent]
-            cp, sp = np.cos(yaw), np.sin(yaw)
-            pvar = int(preview.foothold_var[parent])
-            ox, oy = preview.foothold_offset[parent]
-            A[row, 2 * N + var] = cp
-            A[row, 2 * N + m + var] = sp
-            A[row + 1, 2 * N + var] = -sp
-            A[row + 1, 2 * N + m + var] = cp
-            if pvar >= 0:
-                A[row, 2 * N + pvar] -= cp
-                A[row, 2 * N + m + pvar] -= sp
-                A[row + 1, 2 * N + pvar] += sp
-                A[row + 1, 2 * N + m + pvar] -= cp
+        offsets = preview.foothold_offset
+        landings, variable_landings = preview.landings, preview.variable_landings
+        for var, parent, cp, sp in cm.kinematic:
+            ox, oy = float(offsets[parent, 0]), float(offsets[parent, 1])
             shift_x = cp * ox + sp * oy
             shift_y = -sp * ox + cp * oy
-            if landing.side is FootSide.LEFT:
+            if landings[variable_landings[var]].side is FootSide.LEFT:
                 y_lo, y_hi = p.step_lateral_min_m, p.step_lateral_max_m
             else:
                 y_lo, y_hi = -p.step_lateral_max_m, -p.step_lateral_min_m
@@ -301,7 +465,7 @@ class WalkingMPC:
         # (Herdt's cost alone may stop the CoM on an edge). Otherwise the next step must be
         # able to catch xi: it may not pass the outer edge of the support foot (the other
         # foot cannot land beyond it) and stays within the reach of a step.
-        hxk, hyk = (float(v) for v in preview.terminal_half)
+        hxk, hyk = float(preview.terminal_half[0]), float(preview.terminal_half[1])
         if preview.terminal_capture:
             rx = min(hxk, p.stop_capture_half_extent_m)
             ry = min(hyk, p.stop_capture_half_extent_m)
@@ -310,19 +474,7 @@ class WalkingMPC:
             bx = (-p.step_backward_max_m - hxk, p.step_forward_max_m + hxk)
             reach = p.step_lateral_max_m + hyk
             by = (-reach, hyk) if preview.terminal_side > 0 else (-hyk, reach)
-        cN, sN = math.cos(preview.terminal_yaw), math.sin(preview.terminal_yaw)
-        ux = self._xi_s @ com_x - preview.terminal_offset[0]
-        uy = self._xi_s @ com_y - preview.terminal_offset[1]
-        A[row, :N] = cN * self._xi_u
-        A[row, N : 2 * N] = sN * self._xi_u
-        A[row + 1, :N] = -sN * self._xi_u
-        A[row + 1, N : 2 * N] = cN * self._xi_u
-        w = preview.terminal_weight
-        A[row, fx] = -cN * w
-        A[row, fy] = -sN * w
-        A[row + 1, fx] = sN * w
-        A[row + 1, fy] = -cN * w
-        cu, cv = cN * ux + sN * uy, cN * uy - sN * ux
+        cu, cv = float(const[0, n_z]), float(const[1, n_z])
         lower[row], upper[row] = bx[0] - cu, bx[1] - cu
         lower[row + 1], upper[row + 1] = by[0] - cv, by[1] - cv
         return WalkingQP(H, g, A, lower, upper, m)
@@ -333,9 +485,9 @@ class WalkingMPC:
         N, m = self.N, preview.n_footsteps
         x0 = np.empty(2 * N + 2 * m)
         prev = self._previous_jerk
-        for axis in range(2):
-            x0[axis * N : (axis + 1) * N - 1] = prev[1:, axis]
-            x0[(axis + 1) * N - 1] = prev[-1, axis]
+        jerks = x0[: 2 * N].reshape(2, N)
+        jerks[:, :-1] = prev[1:].T
+        jerks[:, -1] = prev[-1]
         first = preview.states[0].step_index + 1
         for var, j in enumerate(preview.variable_landings):
             guess = self._previous_steps.get(first + j)
@@ -379,7 +531,7 @@ class WalkingMPC:
                 first + j: (float(landing_xy[j, 0]), float(landing_xy[j, 1]))
                 for j in range(len(preview.landings))
             }
-        return MPCSolution(
+        solution = MPCSolution(
             success=result.success,
             status=result.status,
             iterations=result.iterations,
@@ -390,3 +542,5 @@ class WalkingMPC:
             build_time_s=t1 - t0,
             solve_time_s=t2 - t1,
         )
+        self.last_qp, self.last_warm_start, self.last_solution = qp, warm, solution
+        return solution

@@ -162,7 +162,7 @@ class WalkingPatternGenerator:
         if self._tick == 0:
             self._sample(reference)
         dt = self.control_period_s
-        self.com = self.com @ self._A_tick.T + np.outer(self.jerk, self._B_tick)
+        self.com = self.com @ self._A_tick.T + self.jerk[:, None] * self._B_tick
         self.body_yaw += reference[2] * dt
         if self.timing_state.is_swing:
             side = self.timing_state.support_side.other

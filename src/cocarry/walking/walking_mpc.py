@@ -25,7 +25,8 @@ _STANDING_PHASES = (TimingPhase.STANDING, TimingPhase.STARTING)
 class WalkingQP:
     """One QP: ``min 1/2 U' H U + g' U`` s.t. ``lower <= A U <= upper``.
 
-    ``U = [jerk_x (N), jerk_y (N), foot_x (m), foot_y (m)]``.
+    ``U = [jerk_x (N), jerk_y (N), foot_x (m), foot_y (m)]``. ``H`` and ``A`` are read-only:
+    they are cached and may be shared with the QPs of other samples.
     """
 
     H: FloatArray

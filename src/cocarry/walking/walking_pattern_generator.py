@@ -53,8 +53,11 @@ class WalkingPatternGenerator:
     physical robot the feet do not land exactly on their targets (servo lag, slip). At each
     touchdown the generator then re-anchors the feet on the ground on their measured poses,
     so that the next steps, the ZMP constraints and the swing start from where the feet
-    really are; the planned CoM is left as planned (the robot's CoM task tracks it). Without
-    it the feet land exactly on their targets, as in the dyad simulator.
+    really are; by default the planned CoM is left as planned (the robot's CoM task tracks
+    it). With ``feedback_moves_com`` the planned CoM state is moved with the landed foot's
+    correction, the rigid drift of the whole robot, so that the CoM keeps its place relative to
+    the re-anchored support; the body yaw (the integrated reference heading) is kept. Without
+    feedback the feet land exactly on their targets, as in the dyad simulator.
 
     Fault behaviour: a reference beyond the limits is saturated; a non-finite one is replaced
     by zero. A failed solve (solver status not optimal, iteration limit, NaN) keeps the last
@@ -66,6 +69,8 @@ class WalkingPatternGenerator:
         control_period_s: Control tick [s]; T must be a multiple of it.
         initial_pose: (x [m], y [m], yaw [rad]) of the robot, standing, feet side by side.
         solver: Optional QP backend shared by the two QPs (default from ``params``).
+        feedback_moves_com: With footstep feedback, move the planned CoM state with the
+            landed foot's correction (off: the CoM is kept as planned).
     """
 
     def __init__(
@@ -74,6 +79,7 @@ class WalkingPatternGenerator:
         control_period_s: float = 0.005,
         initial_pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
         solver: QPSolver | None = None,
+        feedback_moves_com: bool = False,
     ) -> None:
         self.params = p = params or WalkingParameters()
         if not control_period_s > 0:
@@ -132,6 +138,7 @@ class WalkingPatternGenerator:
         #: Landing error (measured - target) of the last touchdown: (x [m], y [m], yaw [rad]).
         self.last_landing_error = np.zeros(3)
         self._measured_feet: dict[FootSide, tuple[float, float, float]] | None = None
+        self.feedback_moves_com = bool(feedback_moves_com)
 
     # ------------------------------------------------------------------ control tick
     def step(
@@ -221,11 +228,25 @@ class WalkingPatternGenerator:
             if measured is not None:
                 mx, my, myaw = (float(v) for v in measured[side])
                 self.last_landing_error = np.array([mx - tx, my - ty, _wrap(myaw - tyaw)])
+                if self.feedback_moves_com:
+                    self._move_com_rigidly((tx, ty), (mx, my), float(self.last_landing_error[2]))
                 for foot in (FootSide.LEFT, FootSide.RIGHT):
                     fx, fy, fyaw = (float(v) for v in measured[foot])
                     yaw = float(self.feet[foot][3])  # kept continuous (not wrapped)
                     self.feet[foot] = np.array([fx, fy, 0.0, yaw + _wrap(fyaw - yaw)])
         return new
+
+    def _move_com_rigidly(
+        self, pivot: tuple[float, float], moved: tuple[float, float], yaw: float
+    ) -> None:
+        """Move the CoM state as the landed foot moved: turned by ``yaw`` about ``pivot``."""
+        # c' = moved + R(yaw) (c - pivot); velocity and acceleration turned by R(yaw)
+        c, s = math.cos(yaw), math.sin(yaw)
+        rotation = np.array([[c, -s], [s, c]])
+        com = rotation @ self.com
+        com[:, 0] = np.asarray(moved) + rotation @ (self.com[:, 0] - np.asarray(pivot))
+        self.com = com
+        self.jerk = rotation @ self.jerk
 
     def _enter(
         self,

@@ -230,6 +230,14 @@ class MujocoSimulatorParameters(Parameters):
         "IK's); None: unbounded",
         gt=0.0,
     )
+    footstep_feedback_moves_com: bool = param(
+        True,
+        "-",
+        "With footstep feedback, move the planned CoM with the landed foot's correction (the "
+        "rigid drift of the whole robot, as the IK's frame is moved); off, the CoM kept as "
+        "planned ended outside the re-anchored support at a stop or in a turn and the MPC "
+        "became infeasible (stop_and_go fell at 11.6 s, walk_turn at 18.3 s, measured)",
+    )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0
     )

@@ -157,7 +157,10 @@ class MujocoSimulator:
         self._com_height_m = float(com[2])
         walking = dataclasses.replace(p.walking, com_height_m=self._com_height_m)
         self.walking = WalkingPatternGenerator(
-            walking, self.period_s, (float(com[0]), float(com[1]), yaw0)
+            walking,
+            self.period_s,
+            (float(com[0]), float(com[1]), yaw0),
+            feedback_moves_com=p.footstep_feedback_moves_com,
         )
         c, s = math.cos(yaw0), math.sin(yaw0)
         hands_offset = c * (x_start[0] - com[0]) + s * (x_start[1] - com[1])

@@ -152,8 +152,8 @@ def test_render_a_few_frames(tmp_path) -> None:
     assert rendered.video_path.stat().st_size > 0
 
 
-# slow: about 5 s (straight_walk) and 12 s (two_doors) of wall time
-@pytest.mark.parametrize("name", ["straight_walk", "two_doors"])
+# slow: about 5 s (straight_walk), 12 s (two_doors), 5 s (side_step), 3 s (turn_in_place)
+@pytest.mark.parametrize("name", ["straight_walk", "two_doors", "side_step", "turn_in_place"])
 def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the whole scenario: the table ends in the goal, no fall, no drop, no collision
     sim = MujocoSimulator(load_scenario(name))
@@ -166,6 +166,20 @@ def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the hands follow X: the body keeps up with the partner
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     assert gap.max() < 0.1
+
+
+# slow: about 4 s (stop_and_go) and 6 s (walk_turn) of wall time
+@pytest.mark.parametrize("name", ["stop_and_go", "walk_turn"])
+def test_scenario_completes_without_falling_on_the_humanoid(name: str) -> None:
+    # they fell (MPC infeasible at a touchdown) before the planned CoM moved with the feet's
+    # correction; the hands' gap to X (0.100 m, 0.116 m) is not yet within the 0.1 m above
+    sim = MujocoSimulator(load_scenario(name))
+    sim.run()
+    assert sim.failure is None
+    assert sim.collisions == 0
+    assert sim.goal_time_s is not None
+    assert sim.walking.failures == 0
+    assert warning_counts(sim.host.data) == {}
 
 
 def test_invalid_regulator_feedforward_source_raises() -> None:

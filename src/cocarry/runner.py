@@ -40,6 +40,11 @@ def simulate(
     sim.run(progress)
     frame = sim.frame()
     summary = summarize(frame, scenario.control.period_s)
+    # A host may stop a run on a failure the log cannot show (a fall, a dropped table).
+    failure = getattr(sim, "failure", None)
+    if failure:
+        summary["success"] = False
+    summary["failure"] = failure
     summary = {
         "scenario": scenario.name,
         "seed": sim.seed,

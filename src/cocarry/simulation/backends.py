@@ -22,8 +22,16 @@ class Simulator(Protocol):
     scenario: Scenario
     seed: int
     follower: str
-    collisions: int
-    goal_time_s: float | None
+
+    @property
+    def collisions(self) -> int:
+        """Collision onsets so far."""
+        ...
+
+    @property
+    def goal_time_s(self) -> float | None:
+        """Time of the table's last entry into the goal region, if it is in it."""
+        ...
 
     def run(self, progress: Callable[[float], Any] | None = None) -> None: ...
 

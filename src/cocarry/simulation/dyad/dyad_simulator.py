@@ -19,7 +19,6 @@ import pandas as pd
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import RELEASED, JoystickState
-from cocarry.planning.primitive import Primitive
 from cocarry.scenario.builders import (
     build_controller,
     build_intention,
@@ -27,14 +26,12 @@ from cocarry.scenario.builders import (
     initial_pose,
 )
 from cocarry.scenario.scenario import Scenario
-from cocarry.scheme.role import Role
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.dyad.hand_servo import HandServo
 from cocarry.simulation.dyad.table_body import TableBody
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
 from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
 from cocarry.walking.walking_state import WalkingState
@@ -103,19 +100,15 @@ class DyadSimulator:
             )
             self.regulator = BodyFollowsHandsRegulator(scenario.walking.regulator)
             self.walking_state = self.walker.state()
-        self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
-        self.has_goal = scenario.goal is not None
         steps = math.ceil(scenario.duration_s / self.period_s) + 1
         self.recorder = RunRecorder(steps)
+        self.monitor = RunMonitor(scenario, self.recorder)
+        self.world = self.monitor.world
         self.step_index = 0
-        self.goal_time_s: float | None = None
         self.done = False
         self.partner_wrench = np.zeros(4)
         self.true_wrench = np.zeros(4)
         self.joystick: JoystickState = RELEASED
-        self.collisions = 0
-        self._colliding = False
-        self._damping_xy = scenario.control.gains.damping_xy
         self._table_half = self.table.half_extents
         self._robot_offset = scenario.robot.footprint_offset_m
         self._robot_radius = scenario.robot.footprint_radius_m
@@ -155,7 +148,6 @@ class DyadSimulator:
         px, py, _, yaw = pose.tolist()
         ux, uy = math.cos(yaw), math.sin(yaw)
         h = self._table_half[0]
-        center = (px + h * ux, py + h * uy)
         if (
             self.walker is not None
             and self.regulator is not None
@@ -168,124 +160,38 @@ class DyadSimulator:
         else:
             back = self._robot_offset
             robot_body = (px - back * ux, py - back * uy)
-        ahead = self._partner_offset
-        gx, gy = float(grasp_pose[0]), float(grasp_pose[1])
-        human_body = (gx + ahead * ux, gy + ahead * uy)
-        hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
-        hit_robot = self.world.circle_hits(robot_body, self._robot_radius)
-        hit_human = self.partner is not None and self.world.circle_hits(
-            human_body, self._partner_radius
-        )
-        colliding = hit_table or hit_robot or hit_human
-        if colliding and not self._colliding:
-            self.collisions += 1
-            what = [
-                n
-                for n, hit in (("table", hit_table), ("robot", hit_robot), ("partner", hit_human))
-                if hit
-            ]
-            log.warning("t=%.3f s: collision of the %s with a wall", t, " and ".join(what))
-        self._colliding = colliding
-        in_goal = self.has_goal and self.world.rectangle_in_goal(center, self._table_half, yaw)
-        if in_goal and self.goal_time_s is None:
-            self.goal_time_s = t
-            log.info("t=%.3f s: table in the goal region", t)
-        elif not in_goal and self.goal_time_s is not None:
-            self.goal_time_s = None  # it left again: the last entry is what counts
-            log.info("t=%.3f s: table left the goal region", t)
-
-        x_yaw = float(out.position[3])
-        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
-        v = out.velocity
-        dv = out.desired.velocity
-        fu = out.force_used
-        fh = self.partner_wrench
-        v_frontal = cf * float(v[0]) + sf * float(v[1])
-        vd_frontal = cf * float(dv[0]) + sf * float(dv[1])
-        f_frontal = cf * float(fu[0]) + sf * float(fu[1])
-        fh_frontal = cf * float(fh[0]) + sf * float(fh[1])
-        d = out.desired
-        # One flat list in the order of the log schema (cheaper than stacking arrays).
-        values = [t]
-        for part in (
-            out.position,
-            out.velocity,
-            d.position,
-            d.velocity,
-            d.acceleration,
-            out.equilibrium,
-            out.force_used,
+        partner_body = None
+        if self.partner is not None:
+            ahead = self._partner_offset
+            gx, gy = float(grasp_pose[0]), float(grasp_pose[1])
+            partner_body = (gx + ahead * ux, gy + ahead * uy)
+        m = self.monitor
+        contacts = m.check(t, (px + h * ux, py + h * uy), yaw, robot_body, partner_body)
+        m.record(
+            t,
+            out,
+            self.controller,
+            self.partner,
             self.true_wrench,
             self.partner_wrench,
             pose,
-            grasp_pose[:2],
-            grasp_vel[:2],
-        ):
-            values.extend(part.tolist())
-        values.extend(robot_body)
-        values.extend(human_body if self.partner is not None else (math.nan, math.nan))
-        values.extend(out.template.tolist())
-        values += (
-            v_frontal,
-            vd_frontal,
-            f_frontal,
-            -self._damping_xy * v_frontal,
-            fh_frontal,
-            float(hit_table),
-            float(hit_robot),
-            float(hit_human),
-            float(in_goal),
-            float(out.sensor_fault),
-            float(out.running),
-            self.controller.mass_estimate_kg,
+            grasp_pose,
+            grasp_vel,
+            robot_body,
+            partner_body,
+            contacts,
+            self.walking_state,
         )
-        texts = self._texts(t, out.primitive, out.planner, out.role)
-        w = self.walking_state
-        if w is not None:
-            for part in (
-                w.com_position[:2],
-                w.com_velocity[:2],
-                w.zmp,
-                w.left_foot_pose,
-                w.right_foot_pose,
-            ):
-                values.extend(part.tolist())
-            values.extend(w.reference_velocity_local)
-            values.append(float(w.safe_stop))
-            texts = (*texts, str(w.support_phase))
-        self.recorder.append(values, texts)
         self.step_index += 1
-        if (
-            self.goal_time_s is not None
-            and t - self.goal_time_s >= self.scenario.settle_after_goal_s
-            and self._leaders_finished(t)
-        ):
-            self.done = True
-        if self.time_s > self.scenario.duration_s + 1e-9:
-            self.done = True
+        self.done = m.finished(t, self.intention, self.leader_device)
 
-    def _leaders_finished(self, t: float) -> bool:
-        """Whether the scripted leaders (partner intention, operator) have nothing left to do."""
-        if self.intention is not None and t < self.intention.duration_s:
-            return False
-        return bool(getattr(self.leader_device, "finished", True))
+    @property
+    def collisions(self) -> int:
+        return self.monitor.collisions
 
-    def _texts(
-        self, t: float, primitive: Primitive | None, planner: str, role: Role
-    ) -> tuple[str, ...]:
-        if role == Role.LEADER:
-            leader = self.controller.roles.planner
-            intention = str(getattr(leader, "command", "none"))
-        elif self.partner is not None and self.partner.leading:
-            label = self.partner.intention_label(t)
-            intention = str(label) if label is not None else "none"
-        else:
-            intention = "none"
-        if self.partner is None:
-            human_role = "none"
-        else:
-            human_role = "leader" if self.partner.leading else "follower"
-        return (str(primitive) if primitive else "none", planner, str(role), intention, human_role)
+    @property
+    def goal_time_s(self) -> float | None:
+        return self.monitor.goal_time_s
 
     def frame(self) -> pd.DataFrame:
         """The run's log so far, in the log schema."""

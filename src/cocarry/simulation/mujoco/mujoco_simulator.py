@@ -24,10 +24,8 @@ from cocarry.analysis.run_log import RunRecorder
 from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import RELEASED, JoystickState
-from cocarry.planning.primitive import Primitive
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
-from cocarry.scheme.role import Role
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
@@ -38,8 +36,7 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
     TableParameters,
 )
 from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_editor
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
 from cocarry.walking.support_phase import FootSide, SupportPhase
 from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
@@ -173,21 +170,17 @@ class MujocoSimulator:
         self._pelvis = host.scene.body_id("base_link")
         self._table = host.scene.body_id("table")
 
-        self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
-        self.has_goal = scenario.goal is not None
         steps = math.ceil(scenario.duration_s / self.period_s) + 1
         self.recorder = RunRecorder(steps)
+        self.monitor = RunMonitor(scenario, self.recorder)
+        self.world = self.monitor.world
         self.step_index = 0
-        self.goal_time_s: float | None = None
         self.done = False
         self.failure: str | None = None
         self.partner_wrench = np.zeros(4)
         self.true_wrench = np.zeros(4)
         self.joystick: JoystickState = RELEASED
-        self.collisions = 0
-        self._colliding = False
-        self._damping_xy = scenario.control.gains.damping_xy
-        self._table_half = np.array([0.5 * table.length_m, 0.5 * table.width_m])
+        self._table_half = self.monitor.table_half
         self.timings_s = dict.fromkeys(LOOP_COMPONENTS, 0.0)
         self.telemetry: dict[str, float] = {}
 
@@ -359,76 +352,26 @@ class MujocoSimulator:
         if self._partner_body is not None:
             data.mocap_pos[self._partner_body] = [*human_body, 0.0]
             data.mocap_quat[self._partner_body] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
-        hit_table = self.world.rectangle_hits(center, self._table_half, yaw)
-        hit_robot = self.world.circle_hits(robot_body, self.scenario.robot.footprint_radius_m)
-        hit_human = self.partner is not None and self.world.circle_hits(
-            human_body, self.scenario.human.footprint_radius_m
-        )
-        colliding = hit_table or hit_robot or hit_human
-        if colliding and not self._colliding:
-            self.collisions += 1
-            what = [
-                n
-                for n, h in (("table", hit_table), ("robot", hit_robot), ("partner", hit_human))
-                if h
-            ]
-            log.warning("t=%.3f s: collision of the %s with a wall", t, " and ".join(what))
-        self._colliding = colliding
-        in_goal = self.has_goal and self.world.rectangle_in_goal(center, self._table_half, yaw)
-        if in_goal and self.goal_time_s is None:
-            self.goal_time_s = t
-            log.info("t=%.3f s: goal reached", t)
+        partner_body = human_body if self.partner is not None else None
+        contacts = self.monitor.check(t, center, yaw, robot_body, partner_body)
         self._check_failure(t)
-
-        x_yaw = float(out.position[3])
-        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
-        v_frontal = cf * out.velocity[0] + sf * out.velocity[1]
-        vd_frontal = cf * out.desired.velocity[0] + sf * out.desired.velocity[1]
-        f_frontal = cf * out.force_used[0] + sf * out.force_used[1]
-        fh_frontal = cf * self.partner_wrench[0] + sf * self.partner_wrench[1]
-        d = out.desired
-        values = np.concatenate(
-            (
-                (t,),
-                out.position,
-                out.velocity,
-                d.position,
-                d.velocity,
-                d.acceleration,
-                out.equilibrium,
-                out.force_used,
-                self.true_wrench,
-                self.partner_wrench,
-                pose,
-                grasp.pose[:2],
-                grasp.velocity[:2],
-                robot_body,
-                human_body if self.partner is not None else (math.nan, math.nan),
-                out.template,
-                (
-                    v_frontal,
-                    vd_frontal,
-                    f_frontal,
-                    -self._damping_xy * v_frontal,
-                    fh_frontal,
-                    float(hit_table),
-                    float(hit_robot),
-                    float(hit_human),
-                    float(in_goal),
-                    float(out.sensor_fault),
-                    float(out.running),
-                    self.controller.mass_estimate_kg,
-                ),
-            )
+        self.monitor.record(
+            t,
+            out,
+            self.controller,
+            self.partner,
+            self.true_wrench,
+            self.partner_wrench,
+            pose,
+            grasp.pose,
+            grasp.velocity,
+            robot_body,
+            partner_body,
+            contacts,
+            self.walking_state,
         )
-        self.recorder.append(values, self._texts(t, out.primitive, out.planner, out.role))
         self.step_index += 1
-        if (
-            self.goal_time_s is not None
-            and t - self.goal_time_s >= self.scenario.settle_after_goal_s
-        ):
-            self.done = True
-        if self.time_s > self.scenario.duration_s + 1e-9:
+        if self.monitor.finished(t, self.intention, self.leader_device):
             self.done = True
         lap("other")
         for name, value in marks.items():
@@ -451,22 +394,13 @@ class MujocoSimulator:
         self.done = True
         log.error("t=%.3f s: %s; run stopped", t, reason)
 
-    def _texts(
-        self, t: float, primitive: Primitive | None, planner: str, role: Role
-    ) -> tuple[str, ...]:
-        if role == Role.LEADER:
-            leader = self.controller.roles.planner
-            intention = str(getattr(leader, "command", "none"))
-        elif self.partner is not None and self.partner.leading:
-            label = self.partner.intention_label(t)
-            intention = str(label) if label is not None else "none"
-        else:
-            intention = "none"
-        if self.partner is None:
-            human_role = "none"
-        else:
-            human_role = "leader" if self.partner.leading else "follower"
-        return (str(primitive) if primitive else "none", planner, str(role), intention, human_role)
+    @property
+    def collisions(self) -> int:
+        return self.monitor.collisions
+
+    @property
+    def goal_time_s(self) -> float | None:
+        return self.monitor.goal_time_s
 
     def frame(self) -> pd.DataFrame:
         """The run's log so far, in the log schema."""

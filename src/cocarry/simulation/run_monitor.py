@@ -1,0 +1,213 @@
+"""What every simulation host does after its physics, each control tick: walls, goal, log.
+
+The dyad simulator and the MuJoCo humanoid share it, so that collisions, the goal, the end of
+a run and the log row mean the same on both backends.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.analysis.run_log import RunRecorder
+from cocarry.devices.input_device import InputDevice
+from cocarry.planning.intention import IntendedTrajectory
+from cocarry.scenario.scenario import Scenario
+from cocarry.scheme.carry_controller import CarryController, ControllerOutput
+from cocarry.scheme.role import Role
+from cocarry.simulation.human.partner_model import PartnerModel
+from cocarry.simulation.world.collision import Point
+from cocarry.simulation.world.goal_region import GoalRegion
+from cocarry.simulation.world.world_map import WorldMap
+from cocarry.walking.walking_state import WalkingState
+
+Vector = NDArray[np.float64]
+log = logging.getLogger(__name__)
+
+
+@dataclass(slots=True)
+class Contacts:
+    """This tick's overlaps with the walls, and whether the whole table is in the goal."""
+
+    table: bool
+    robot: bool
+    partner: bool
+    in_goal: bool
+
+
+class RunMonitor:
+    """Checks walls and goal, writes the log row, and says when a run is over.
+
+    Args:
+        scenario: The run's scenario (walls, doors, goal, footprints, settle time).
+        recorder: Where the log rows go.
+    """
+
+    def __init__(self, scenario: Scenario, recorder: RunRecorder) -> None:
+        self.scenario = scenario
+        self.recorder = recorder
+        self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
+        self.has_goal = scenario.goal is not None
+        self.table_half = np.array([0.5 * scenario.table.length_m, 0.5 * scenario.table.width_m])
+        self.collisions = 0
+        self.goal_time_s: float | None = None
+        self._colliding = False
+        self._damping_xy = scenario.control.gains.damping_xy
+        self._robot_radius = scenario.robot.footprint_radius_m
+        self._partner_radius = scenario.human.footprint_radius_m
+
+    def check(
+        self,
+        time_s: float,
+        table_center: Point,
+        yaw: float,
+        robot_body: Point,
+        partner_body: Point | None,
+    ) -> Contacts:
+        """Walls and goal for the table (centre, heading) and both footprints.
+
+        A collision is counted and logged when it starts; the goal time is that of the
+        table's last entry into the goal region (it is forgotten if the table leaves).
+        """
+        hit_table = self.world.rectangle_hits(table_center, self.table_half, yaw)
+        hit_robot = self.world.circle_hits(robot_body, self._robot_radius)
+        hit_partner = partner_body is not None and self.world.circle_hits(
+            partner_body, self._partner_radius
+        )
+        colliding = hit_table or hit_robot or hit_partner
+        if colliding and not self._colliding:
+            self.collisions += 1
+            what = [
+                name
+                for name, hit in (
+                    ("table", hit_table),
+                    ("robot", hit_robot),
+                    ("partner", hit_partner),
+                )
+                if hit
+            ]
+            log.warning("t=%.3f s: collision of the %s with a wall", time_s, " and ".join(what))
+        self._colliding = colliding
+        in_goal = self.has_goal and self.world.rectangle_in_goal(table_center, self.table_half, yaw)
+        if in_goal and self.goal_time_s is None:
+            self.goal_time_s = time_s
+            log.info("t=%.3f s: table in the goal region", time_s)
+        elif not in_goal and self.goal_time_s is not None:
+            self.goal_time_s = None  # it left again: the last entry is what counts
+            log.info("t=%.3f s: table left the goal region", time_s)
+        return Contacts(hit_table, hit_robot, hit_partner, in_goal)
+
+    def finished(
+        self,
+        time_s: float,
+        intention: IntendedTrajectory | None,
+        leader_device: InputDevice | None,
+    ) -> bool:
+        """The table has settled in the goal and the scripted leaders are done, or time is up."""
+        if time_s >= self.scenario.duration_s - 1e-9:
+            return True
+        if (
+            self.goal_time_s is None
+            or time_s - self.goal_time_s < self.scenario.settle_after_goal_s
+        ):
+            return False
+        duration = getattr(intention, "duration_s", 0.0)
+        if time_s < duration:
+            return False
+        return bool(getattr(leader_device, "finished", True))
+
+    def record(
+        self,
+        time_s: float,
+        out: ControllerOutput,
+        controller: CarryController,
+        partner: PartnerModel | None,
+        true_wrench: Vector,
+        partner_wrench: Vector,
+        hands_pose: Vector,
+        grasp_pose: Vector,
+        grasp_velocity: Vector,
+        robot_body: Point,
+        partner_body: Point | None,
+        contacts: Contacts,
+        walking: WalkingState | None,
+    ) -> None:
+        """Write this tick's row, in the order of the log schema."""
+        x_yaw = float(out.position[3])
+        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
+        vx, vy = out.velocity[:2].tolist()
+        dvx, dvy = out.desired.velocity[:2].tolist()
+        fx, fy = out.force_used[:2].tolist()
+        hx, hy = partner_wrench[:2].tolist()
+        v_frontal = cf * vx + sf * vy
+        d = out.desired
+        values: list[float] = [time_s]
+        for part in (
+            out.position,
+            out.velocity,
+            d.position,
+            d.velocity,
+            d.acceleration,
+            out.equilibrium,
+            out.force_used,
+            true_wrench,
+            partner_wrench,
+            hands_pose,
+            grasp_pose[:2],
+            grasp_velocity[:2],
+        ):
+            values.extend(part.tolist())
+        values.extend((float(robot_body[0]), float(robot_body[1])))
+        if partner_body is None:
+            values.extend((math.nan, math.nan))
+        else:
+            values.extend((float(partner_body[0]), float(partner_body[1])))
+        values.extend(out.template.tolist())
+        values += (
+            v_frontal,
+            cf * dvx + sf * dvy,
+            cf * fx + sf * fy,
+            -self._damping_xy * v_frontal,
+            cf * hx + sf * hy,
+            float(contacts.table),
+            float(contacts.robot),
+            float(contacts.partner),
+            float(contacts.in_goal),
+            float(out.sensor_fault),
+            float(out.running),
+            controller.mass_estimate_kg,
+        )
+        texts = _texts(time_s, out, controller, partner)
+        if walking is not None:
+            for part in (
+                walking.com_position[:2],
+                walking.com_velocity[:2],
+                walking.zmp,
+                walking.left_foot_pose,
+                walking.right_foot_pose,
+            ):
+                values.extend(part.tolist())
+            values.extend(walking.reference_velocity_local)
+            values.append(float(walking.safe_stop))
+            texts = (*texts, str(walking.support_phase))
+        self.recorder.append(values, texts)
+
+
+def _texts(
+    time_s: float, out: ControllerOutput, controller: CarryController, partner: PartnerModel | None
+) -> tuple[str, ...]:
+    """primitive, planner, role, ground-truth intention, partner's role."""
+    if out.role == Role.LEADER:
+        intention = str(getattr(controller.roles.planner, "command", "none"))
+    elif partner is not None and partner.leading:
+        label = partner.intention_label(time_s)
+        intention = str(label) if label is not None else "none"
+    else:
+        intention = "none"
+    partner_role = "none" if partner is None else "leader" if partner.leading else "follower"
+    primitive = str(out.primitive) if out.primitive else "none"
+    return (primitive, out.planner, str(out.role), intention, partner_role)

@@ -10,11 +10,8 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
@@ -32,6 +29,7 @@ from cocarry.simulation.dyad.table_body import TableBody
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.run_monitor import RunMonitor
+from cocarry.simulation.simulation_host import SimulationHost
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
 from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
 from cocarry.walking.walking_state import WalkingState
@@ -39,7 +37,7 @@ from cocarry.walking.walking_state import WalkingState
 log = logging.getLogger(__name__)
 
 
-class DyadSimulator:
+class DyadSimulator(SimulationHost):
     """Runs one scenario with one seed.
 
     Args:
@@ -115,10 +113,6 @@ class DyadSimulator:
         self._partner_offset = scenario.human.footprint_offset_m
         self._partner_radius = scenario.human.footprint_radius_m
 
-    @property
-    def time_s(self) -> float:
-        return self.step_index * self.period_s
-
     def observation(self) -> dict[str, float]:
         """Named signals of the scene, for closed-loop operators and live displays."""
         pose, vel = self.servo.pose, self.servo.velocity
@@ -184,27 +178,3 @@ class DyadSimulator:
         )
         self.step_index += 1
         self.done = m.finished(t, self.intention, self.leader_device)
-
-    @property
-    def collisions(self) -> int:
-        return self.monitor.collisions
-
-    @property
-    def goal_time_s(self) -> float | None:
-        return self.monitor.goal_time_s
-
-    def frame(self) -> pd.DataFrame:
-        """The run's log so far, in the log schema."""
-        return self.recorder.frame()
-
-    def run(self, progress: Callable[[float], Any] | None = None) -> None:
-        """Step until the scenario ends; ``progress`` gets the fraction done now and then."""
-        total = self.scenario.duration_s
-        next_report = 0.0
-        while not self.done:
-            self.step()
-            if progress is not None and self.time_s >= next_report:
-                progress(min(self.time_s / total, 1.0))
-                next_report += total / 50.0
-        if progress is not None:
-            progress(1.0)

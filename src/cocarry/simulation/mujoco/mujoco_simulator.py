@@ -13,12 +13,9 @@ import dataclasses
 import logging
 import math
 import time
-from collections.abc import Callable
-from typing import Any
 
 import mujoco
 import numpy as np
-import pandas as pd
 
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.control.axes import STANDARD_GRAVITY
@@ -37,6 +34,7 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
 )
 from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_editor
 from cocarry.simulation.run_monitor import RunMonitor
+from cocarry.simulation.simulation_host import SimulationHost
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
 from cocarry.walking.support_phase import FootSide, SupportPhase
 from cocarry.walking.walking_pattern_generator import WalkingPatternGenerator
@@ -66,7 +64,7 @@ def _support_pose(
 LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
 
 
-class MujocoSimulator:
+class MujocoSimulator(SimulationHost):
     """Runs one scenario with one seed on TALOS in MuJoCo.
 
     The table is carried at the hands' height of the ``carry`` keyframe: the scenario's
@@ -183,10 +181,6 @@ class MujocoSimulator:
         self._table_half = self.monitor.table_half
         self.timings_s = dict.fromkeys(LOOP_COMPONENTS, 0.0)
         self.telemetry: dict[str, float] = {}
-
-    @property
-    def time_s(self) -> float:
-        return self.step_index * self.period_s
 
     # --- measurements --------------------------------------------------------------------
 
@@ -393,30 +387,6 @@ class MujocoSimulator:
         self.failure = reason
         self.done = True
         log.error("t=%.3f s: %s; run stopped", t, reason)
-
-    @property
-    def collisions(self) -> int:
-        return self.monitor.collisions
-
-    @property
-    def goal_time_s(self) -> float | None:
-        return self.monitor.goal_time_s
-
-    def frame(self) -> pd.DataFrame:
-        """The run's log so far, in the log schema."""
-        return self.recorder.frame()
-
-    def run(self, progress: Callable[[float], Any] | None = None) -> None:
-        """Step until the scenario ends (or the robot falls); ``progress`` gets the fraction."""
-        total = self.scenario.duration_s
-        next_report = 0.0
-        while not self.done:
-            self.step()
-            if progress is not None and self.time_s >= next_report:
-                progress(min(self.time_s / total, 1.0))
-                next_report += total / 50.0
-        if progress is not None:
-            progress(1.0)
 
     def real_time_factor(self) -> float:
         """Simulated time over the wall time of the whole loop so far."""

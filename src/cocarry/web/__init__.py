@@ -10,7 +10,6 @@ from cocarry.web.client_message import (
 from cocarry.web.dyad_session import DyadSession
 from cocarry.web.footstep_trail import FootstepTrail
 from cocarry.web.invalid_message import InvalidMessage
-from cocarry.web.kinematic_session import KinematicSession
 from cocarry.web.live_intention import LiveIntention
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
@@ -31,7 +30,6 @@ __all__ = [
     "HelloMessage",
     "InputMessage",
     "InvalidMessage",
-    "KinematicSession",
     "LiveIntention",
     "LiveRun",
     "LiveSession",

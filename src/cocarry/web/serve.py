@@ -11,11 +11,10 @@ from collections.abc import Callable
 from pathlib import Path
 
 from cocarry.web.dyad_session import DyadSession
-from cocarry.web.kinematic_session import KinematicSession
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
 from cocarry.web.parquet_session_log import ParquetSessionLog, recover_logs
-from cocarry.web.session_log import NullSessionLog, SessionLog
+from cocarry.web.session_log import SessionLog
 from cocarry.web.session_token import SessionToken
 from cocarry.web.web_parameters import WebParameters
 from cocarry.web.web_server import WebServer
@@ -44,11 +43,6 @@ def add_serve_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-log", action="store_true", help="do not log the live runs")
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulation's noise")
-    parser.add_argument(
-        "--kinematic",
-        action="store_true",
-        help="a kinematic stand-in instead of the dyad simulation (no forces)",
-    )
 
 
 def serve_command(args: argparse.Namespace) -> int:
@@ -59,9 +53,9 @@ def serve_command(args: argparse.Namespace) -> int:
         frame_rate_hz=args.frame_rate,
         input_timeout_s=args.input_timeout,
     )
-    session_factory = _session_factory(args.kinematic, args.seed)
-    log_factory = None if args.no_log else _log_factory(args.runs, args.kinematic, args.seed)
-    asyncio.run(serve(parameters, session_factory, log_factory))
+    seed = args.seed
+    log_factory = None if args.no_log else _log_factory(args.runs, seed)
+    asyncio.run(serve(parameters, lambda: DyadSession(seed), log_factory))
     return 0
 
 
@@ -91,14 +85,6 @@ async def serve(
         logger.info("server stopped; logs closed")
 
 
-def _session_factory(kinematic: bool, seed: int) -> Callable[[], LiveSession]:
-    if kinematic:
-        return KinematicSession
-    return lambda: DyadSession(seed)
-
-
-def _log_factory(root: Path, kinematic: bool, seed: int) -> Callable[[str, str], SessionLog]:
-    if kinematic:  # its telemetry is not the log schema's
-        return lambda scenario, mode: NullSessionLog()
+def _log_factory(root: Path, seed: int) -> Callable[[str, str], SessionLog]:
     recover_logs(root)
     return lambda scenario, mode: ParquetSessionLog.create(root, scenario, mode, seed)

@@ -15,7 +15,6 @@ from pathlib import Path
 import pytest
 
 from cocarry.web import (
-    KinematicSession,
     LiveRun,
     NullSessionLog,
     SessionToken,
@@ -133,7 +132,7 @@ def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
 
 
 def test_spectator_page_has_no_control(page):
-    session = KinematicSession()
+    session = DyadSession(0)
     with ServerThread(session) as host:
         page.goto(host.server.url)
         page.wait_for_function("window.cocarry.frame !== null", timeout=10000)

@@ -141,4 +141,4 @@ def test_spectator_page_has_no_control(page):
         page.keyboard.down("ArrowUp")
         time.sleep(0.3)
         assert not host.server.run.running
-        assert session.x == 0.0
+        assert session.time_s == 0.0  # nothing was stepped

@@ -45,3 +45,23 @@ def test_acceleration_is_the_derivative_of_the_rotated_velocity():
         np.testing.assert_allclose(
             local_to_world_acceleration(v_local(t), a_local(t), yaw(t)), numeric, atol=1e-6
         )
+
+
+def test_the_integrator_applies_the_frame_change_it_documents():
+    """TemplateTrajectory inlines the frame change on floats: it must agree with the
+    reference functions above at every step, through a turning, accelerating transient."""
+    from cocarry.planning import DesiredTrajectory, TemplateTrajectory
+
+    traj = TemplateTrajectory(4.0, 0.005)
+    traj.reset(DesiredTrajectory.at_rest(np.array([0.3, -0.2, 0.8, 0.4])))
+    for k in range(600):
+        template = np.array([0.4, 0.1, 0.5]) if k < 300 else np.array([-0.2, 0.0, -0.3])
+        sample = traj.step(template)
+        yaw = float(sample.position[3])
+        v_local, a_local = traj.filter.output, traj.filter.rate
+        np.testing.assert_allclose(
+            sample.velocity, local_to_world_velocity(v_local, yaw), atol=1e-12
+        )
+        np.testing.assert_allclose(
+            sample.acceleration, local_to_world_acceleration(v_local, a_local, yaw), atol=1e-12
+        )

@@ -95,10 +95,6 @@ class RunRecorder:
             texts.append(next(w for w, c in vocab.items() if c == code))
         return self._values[i].copy(), tuple(texts)
 
-    def last(self, name: str) -> float:
-        self._flush()
-        return float(self._values[self.rows - 1, self.numeric.index(name)])
-
     def frame(self) -> pd.DataFrame:
         self._flush()
         data: dict[str, Any] = {

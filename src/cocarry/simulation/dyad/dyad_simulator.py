@@ -107,7 +107,6 @@ class DyadSimulator(SimulationHost):
         self.partner_wrench = np.zeros(4)
         self.true_wrench = np.zeros(4)
         self.joystick: JoystickState = RELEASED
-        self._table_half = self.table.half_extents
         self._robot_offset = scenario.robot.footprint_offset_m
         self._robot_radius = scenario.robot.footprint_radius_m
         self._partner_offset = scenario.human.footprint_offset_m
@@ -141,7 +140,7 @@ class DyadSimulator(SimulationHost):
 
         px, py, _, yaw = pose.tolist()
         ux, uy = math.cos(yaw), math.sin(yaw)
-        h = self._table_half[0]
+        h = self.monitor.table_half[0]
         if (
             self.walker is not None
             and self.regulator is not None

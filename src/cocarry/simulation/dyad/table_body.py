@@ -41,11 +41,6 @@ class TableBody:
         self.half_extents = np.array([0.5 * params.length_m, 0.5 * params.width_m])
         self._yaw_inertia = params.yaw_inertia_center
 
-    def center(self, pose: Vector) -> Vector:
-        """Planar centre (x, y) of the table for the hands' pose X (x, y, z, yaw)."""
-        h = 0.5 * self.params.length_m
-        return np.array([pose[0] + h * math.cos(pose[3]), pose[1] + h * math.sin(pose[3])])
-
     def partner_grasp(self, pose: Vector, velocity: Vector) -> tuple[Vector, Vector]:
         """Pose (x, y, z, yaw) and velocity of the partner's grasp point."""
         x, y, z, yaw = pose.tolist()

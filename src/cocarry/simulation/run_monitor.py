@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,12 +21,15 @@ from cocarry.scenario.scenario import Scenario
 from cocarry.scheme.carry_controller import CarryController, ControllerOutput
 from cocarry.scheme.role import Role
 from cocarry.simulation.human.partner_model import PartnerModel
+from cocarry.simulation.world.clearance_guard import ClearanceGuard
 from cocarry.simulation.world.collision import Point
 from cocarry.simulation.world.goal_region import GoalRegion
 from cocarry.simulation.world.world_map import WorldMap
 from cocarry.walking.walking_state import WalkingState
 
 Vector = NDArray[np.float64]
+#: Four numbers (x, y, z, yaw or fx, fy, fz, tau_z) of a host: an array or a list of floats.
+Values = Vector | Sequence[float]
 log = logging.getLogger(__name__)
 
 
@@ -59,6 +63,10 @@ class RunMonitor:
         self._damping_xy = scenario.control.gains.damping_xy
         self._robot_radius = scenario.robot.footprint_radius_m
         self._partner_radius = scenario.human.footprint_radius_m
+        boxes = self.world.boxes
+        self._table_guard = ClearanceGuard(boxes, math.hypot(*self.table_half.tolist()))
+        self._robot_guard = ClearanceGuard(boxes, self._robot_radius)
+        self._partner_guard = ClearanceGuard(boxes, self._partner_radius)
 
     def check(
         self,
@@ -73,11 +81,22 @@ class RunMonitor:
         A collision is counted and logged when it starts; the goal time is that of the
         table's last entry into the goal region (it is forgotten if the table leaves).
         """
-        hit_table = self.world.rectangle_hits(table_center, self.table_half, yaw)
-        hit_robot = self.world.circle_hits(robot_body, self._robot_radius)
-        hit_partner = partner_body is not None and self.world.circle_hits(
-            partner_body, self._partner_radius
+        # Each exact test is skipped while its shape is provably far from every wall.
+        world = self.world
+        tx, ty = float(table_center[0]), float(table_center[1])
+        hit_table = not self._table_guard.clear(tx, ty) and world.rectangle_hits(
+            (tx, ty), self.table_half, yaw
         )
+        rx, ry = float(robot_body[0]), float(robot_body[1])
+        hit_robot = not self._robot_guard.clear(rx, ry) and world.circle_hits(
+            (rx, ry), self._robot_radius
+        )
+        hit_partner = False
+        if partner_body is not None:
+            qx, qy = float(partner_body[0]), float(partner_body[1])
+            hit_partner = not self._partner_guard.clear(qx, qy) and world.circle_hits(
+                (qx, qy), self._partner_radius
+            )
         colliding = hit_table or hit_robot or hit_partner
         if colliding and not self._colliding:
             self.collisions += 1
@@ -126,11 +145,11 @@ class RunMonitor:
         out: ControllerOutput,
         controller: CarryController,
         partner: PartnerModel | None,
-        true_wrench: Vector,
-        partner_wrench: Vector,
-        hands_pose: Vector,
-        grasp_pose: Vector,
-        grasp_velocity: Vector,
+        true_wrench: Values,
+        partner_wrench: Values,
+        hands_pose: Values,
+        grasp_pose: Values,
+        grasp_velocity: Values,
         robot_body: Point,
         partner_body: Point | None,
         contacts: Contacts,
@@ -142,10 +161,11 @@ class RunMonitor:
         vx, vy = out.velocity[:2].tolist()
         dvx, dvy = out.desired.velocity[:2].tolist()
         fx, fy = out.force_used[:2].tolist()
-        hx, hy = partner_wrench[:2].tolist()
+        hx, hy = float(partner_wrench[0]), float(partner_wrench[1])
         v_frontal = cf * vx + sf * vy
         d = out.desired
         values: list[float] = [time_s]
+        extend = values.extend
         for part in (
             out.position,
             out.velocity,
@@ -154,13 +174,13 @@ class RunMonitor:
             d.acceleration,
             out.equilibrium,
             out.force_used,
-            true_wrench,
-            partner_wrench,
-            hands_pose,
-            grasp_pose[:2],
-            grasp_velocity[:2],
         ):
-            values.extend(part.tolist())
+            extend(part.tolist())
+        # The host's own signals: numpy arrays or lists of floats.
+        for signal in (true_wrench, partner_wrench, hands_pose):
+            extend(signal.tolist() if isinstance(signal, np.ndarray) else signal)
+        extend((float(grasp_pose[0]), float(grasp_pose[1])))
+        extend((float(grasp_velocity[0]), float(grasp_velocity[1])))
         values.extend((float(robot_body[0]), float(robot_body[1])))
         if partner_body is None:
             values.extend((math.nan, math.nan))

@@ -83,6 +83,20 @@ class BoxSet:
             and box.bounds[3] >= y0
         ]
 
+    def clearance(self, x: float, y: float) -> float:
+        """Distance [m] from the point to the nearest box's bounding box (inf if no box).
+
+        A lower bound of the distance to every box: a shape within that distance of the
+        point cannot touch any box.
+        """
+        nearest = math.inf
+        for box in self._boxes:
+            x0, y0, x1, y1 = box.bounds
+            dx = x0 - x if x < x0 else x - x1 if x > x1 else 0.0
+            dy = y0 - y if y < y0 else y - y1 if y > y1 else 0.0
+            nearest = min(nearest, math.hypot(dx, dy))
+        return nearest
+
     def overlaps_rectangle(self, center: Point, half_extents: Point, angle: float) -> list[bool]:
         """Which boxes overlap the rectangle (separating-axis test on the 4 candidate axes)."""
         hits = [False] * len(self._boxes)

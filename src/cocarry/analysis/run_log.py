@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import math
+from array import array
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -16,14 +18,16 @@ from cocarry.analysis.log_schema import NUMERIC_NAMES, SCHEMA_VERSION, TEXT_NAME
 from cocarry.errors import LogFormatError
 
 _META_KEY = b"cocarry"
-_CHUNK = 256
 
 
 class RunRecorder:
-    """Preallocated columns, filled one row per tick (no per-tick allocation of a frame).
+    """Columns filled one row per tick into flat typed buffers (no per-tick numpy array).
+
+    The numbers go into an ``array('d')`` and the texts' codes into an ``array('h')``: one
+    ``extend`` per row, and one view as a numpy array when the frame is built.
 
     Args:
-        capacity: Expected number of rows; grows by doubling if exceeded.
+        capacity: Expected number of rows (a hint; the buffers grow as needed).
         numeric: Names of the numeric columns, in the order rows give them.
         text: Names of the text columns.
     """
@@ -34,75 +38,80 @@ class RunRecorder:
         numeric: Sequence[str] = NUMERIC_NAMES,
         text: Sequence[str] = TEXT_NAMES,
     ) -> None:
+        if capacity < 0:
+            raise ValueError(f"capacity must be >= 0, got {capacity!r}")
         self.numeric = tuple(numeric)
         self.text = tuple(text)
-        self._values = np.full((max(capacity, 16), len(self.numeric)), np.nan)
-        self._codes = np.zeros((max(capacity, 16), len(self.text)), dtype=np.int16)
+        self._width = len(self.numeric)
+        self._values = array("d")
+        self._codes = array("h")
         self._vocab: list[dict[str, int]] = [{} for _ in self.text]
-        self._pending: list[tuple[Sequence[float] | np.ndarray, list[int]]] = []
+        self._codes_of: dict[tuple[str, ...], list[int]] = {}
+        self._padding: dict[int, list[float]] = {}
         self.rows = 0
 
     def append(self, values: Sequence[float] | np.ndarray, texts: Sequence[str]) -> None:
-        """Add one row. A host whose robot has no legs may give only the columns before the
-        walking ones (and the texts before ``support_phase``): the rest is NaN / 'none'.
+        """Add one row (the values are copied).
 
-        Rows are buffered as lists and written into the arrays a chunk at a time: one row of
-        ~100 numbers per control tick costs less that way.
+        A host whose robot has no legs may give only the columns before the walking ones
+        (and the texts before ``support_phase``): the rest is NaN / 'none'.
         """
-        if len(texts) < len(self.text):
-            texts = (*texts, *("none",) * (len(self.text) - len(texts)))
+        key = tuple(texts)
+        codes = self._codes_of.get(key)
+        if codes is None:
+            codes = self._encode(key)
+        missing = self._width - len(values)
+        if missing < 0:
+            raise ValueError(f"a row of {len(values)} numbers; the log has {self._width} columns")
+        self._values.extend(values.tolist() if isinstance(values, np.ndarray) else values)
+        if missing:
+            padding = self._padding.get(missing)
+            if padding is None:
+                padding = self._padding[missing] = [math.nan] * missing
+            self._values.extend(padding)
+        self._codes.extend(codes)
+        self.rows += 1
+
+    def _encode(self, texts: tuple[str, ...]) -> list[int]:
+        """The codes of one row's texts (missing trailing texts are 'none'), remembered."""
+        padded = (*texts, *("none",) * (len(self.text) - len(texts)))
         codes = []
-        for vocab, word in zip(self._vocab, texts, strict=True):
+        for vocab, word in zip(self._vocab, padded, strict=True):
             code = vocab.get(word)
             if code is None:
                 code = vocab[word] = len(vocab)
             codes.append(code)
-        # A copy: the caller may reuse its buffer before the chunk is written.
-        self._pending.append(
-            (values.tolist() if isinstance(values, np.ndarray) else list(values), codes)
-        )
-        self.rows += 1
-        if len(self._pending) >= _CHUNK:
-            self._flush()
+        # A run has a few dozen distinct combinations: one lookup per row afterwards.
+        self._codes_of[texts] = codes
+        return codes
 
-    def _flush(self) -> None:
-        if not self._pending:
-            return
-        start = self.rows - len(self._pending)
-        needed = self.rows
-        while needed > len(self._values):
-            self._values = np.concatenate([self._values, np.full_like(self._values, np.nan)])
-            self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
-        width = len(self.numeric)
-        full = [v for v, _ in self._pending if len(v) == width]
-        if len(full) == len(self._pending):
-            self._values[start:needed] = full
-        else:
-            for k, (v, _) in enumerate(self._pending):
-                self._values[start + k, : len(v)] = v  # a short row leaves the rest NaN
-        self._codes[start:needed] = [c for _, c in self._pending]
-        self._pending.clear()
+    def _numbers(self) -> np.ndarray:
+        return np.frombuffer(self._values, dtype=np.float64).reshape(-1, self._width)
+
+    def _text_codes(self) -> np.ndarray:
+        return np.frombuffer(self._codes, dtype=np.int16).reshape(-1, len(self.text))
 
     def row(self, index: int) -> tuple[np.ndarray, tuple[str, ...]]:
         """Row ``index`` (negative from the end): a copy of its numbers and its texts."""
-        self._flush()
         i = index if index >= 0 else self.rows + index
         if not 0 <= i < self.rows:
             raise IndexError(f"row {index} of {self.rows}")
+        w = self._width
+        numbers = np.array(self._values[i * w : (i + 1) * w])
+        k = len(self.text)
         texts = []
-        for k, vocab in enumerate(self._vocab):
-            code = int(self._codes[i, k])
-            texts.append(next(w for w, c in vocab.items() if c == code))
-        return self._values[i].copy(), tuple(texts)
+        for vocab, code in zip(self._vocab, self._codes[i * k : (i + 1) * k], strict=True):
+            texts.append(next(word for word, c in vocab.items() if c == code))
+        return numbers, tuple(texts)
 
     def frame(self) -> pd.DataFrame:
-        self._flush()
-        data: dict[str, Any] = {
-            name: self._values[: self.rows, i] for i, name in enumerate(self.numeric)
-        }
+        # Copies: the buffers keep growing if the run goes on.
+        values = self._numbers().copy()
+        codes = self._text_codes()
+        data: dict[str, Any] = {name: values[:, i] for i, name in enumerate(self.numeric)}
         for i, name in enumerate(self.text):
             words = np.array(list(self._vocab[i]) or [""], dtype=object)
-            data[name] = pd.Categorical(words[self._codes[: self.rows, i]])
+            data[name] = pd.Categorical(words[codes[:, i]])
         return pd.DataFrame(data)
 
 

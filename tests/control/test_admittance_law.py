@@ -47,6 +47,22 @@ def test_update_is_the_exact_solution_of_3_for_held_inputs():
         )
 
 
+@pytest.mark.parametrize("stiffness_xy", [40.0, 0.0])
+def test_step_reports_the_equilibrium_of_4(stiffness_xy):
+    """last_equilibrium is X0 of (4): K X0 = M (ddXd - G) + B dXd + K Xd (Xd where K = 0)."""
+    gains = AdmittanceGains(stiffness_xy=stiffness_xy)
+    law = AdmittanceLaw(gains, 0.005)
+    law.set_mass(np.array([5.0, 5.0, 5.0, 0.0]))
+    law.reset(np.zeros(4))
+    xd, dxd, ddxd = np.array([0.3, -0.2, 0.7, 0.1]), np.array([0.2, 0.1, 0.0, 0.3]), np.ones(4)
+    law.step(np.array([1.0, 2.0, 49.0, 0.5]), xd, dxd, ddxd)
+    k, b, m = gains.stiffness, gains.damping, np.array([5.0, 5.0, 5.0, 0.0])
+    drive = m * (ddxd - GRAVITY) + b * dxd + k * xd
+    expected = np.where(k > 0.0, drive / np.where(k > 0.0, k, 1.0), xd)
+    np.testing.assert_allclose(law.last_equilibrium, expected, rtol=1e-12)
+    np.testing.assert_allclose(law.equilibrium(law.drive(xd, dxd, ddxd), xd), expected)
+
+
 def test_zero_stiffness_axis_is_a_pure_damper():
     gains = AdmittanceGains(stiffness_xy=0.0)
     law = AdmittanceLaw(gains, 0.01)

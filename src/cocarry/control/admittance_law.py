@@ -60,7 +60,6 @@ class AdmittanceLaw:
         self._gain_per_step = phi / self._b
         self.mass = np.zeros(4)
         self.state = AdmittanceState()
-        self.last_drive = np.zeros(4)
         self._inverse_k = np.where(self._k > 0.0, 1.0 / np.where(self._k > 0.0, self._k, 1.0), 0.0)
         self._no_k = (self._k <= 0.0).astype(float)
         self._inverse_b = 1.0 / self._b
@@ -68,6 +67,10 @@ class AdmittanceLaw:
         self._b_list = self._b.tolist()
         self._gain_list = self._gain_per_step.tolist()
         self._ib_list = self._inverse_b.tolist()
+        self._ik_list = self._inverse_k.tolist()
+        self._nk_list = self._no_k.tolist()
+        #: X0 of (4) at the last step, from its drive (Xd on axes where K = 0).
+        self.last_equilibrium = np.zeros(4)
         self._mass_list = [0.0] * 4
 
     def set_mass(self, mass: Vector) -> None:
@@ -113,25 +116,27 @@ class AdmittanceLaw:
             SensorFault: ``force_measured`` is not finite; the caller decides the fallback.
         """
         f = force_measured.tolist()
-        if not all(math.isfinite(v) for v in f):
+        # A sum is finite only if every term is (inf - inf and anything + nan are nan).
+        if not math.isfinite(sum(f)):
             raise SensorFault(f"non-finite force measurement {force_measured!r}")
         # Scalar loop over the four axes: at control rate, cheaper than numpy on 4 numbers.
         x, v, a = xd.tolist(), dxd.tolist(), ddxd.tolist()
         pos = self.state.position.tolist()
         k, b, g, m, ib = self._k_list, self._b_list, self._gain_list, self._mass_list, self._ib_list
-        drive = [0.0, 0.0, 0.0, 0.0]
+        ik, nk = self._ik_list, self._nk_list
+        x0 = [0.0, 0.0, 0.0, 0.0]
         new_pos = [0.0, 0.0, 0.0, 0.0]
         new_vel = [0.0, 0.0, 0.0, 0.0]
         for i in range(4):
             # (4) K X0 = M (ddXd - G) + B dXd + K Xd
             d = m[i] * (a[i] - _GRAVITY_LIST[i]) + b[i] * v[i] + k[i] * x[i]
-            drive[i] = d
+            x0[i] = d * ik[i] + x[i] * nk[i]
             # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
             net = d - f[i]
             p = pos[i] + (net - k[i] * pos[i]) * g[i]
             new_pos[i] = p
             new_vel[i] = (net - k[i] * p) * ib[i]
-        self.last_drive = np.array(drive)
+        self.last_equilibrium = np.array(x0)
         s = self.state
         s.position = np.array(new_pos)
         s.velocity = np.array(new_vel)

@@ -60,7 +60,7 @@ class TemplatePlanner(Planner):
 
     def step(self, observation: PlannerObservation) -> PlannerOutput:
         self.decide(observation)
-        sample = self.trajectory.step(self._template_array)
+        sample = self.trajectory.step(self.template)
         return PlannerOutput(sample, self.fsm.current, self._template_array)
 
     def telemetry(self) -> dict[str, float | str]:

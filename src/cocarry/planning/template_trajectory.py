@@ -7,6 +7,7 @@ ddXd are available for the feed-forward of (4).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -29,7 +30,8 @@ class TemplateTrajectory:
         self.filter = CriticallyDampedFilter(omega, period_s, channels=3)
         self.period_s = period_s
         self.sample = DesiredTrajectory.at_rest(np.zeros(4))
-        self.template = np.zeros(3)
+        #: The template V held at the last step (frontal, lateral, angular).
+        self.template: Vector | Sequence[float] = np.zeros(3)
 
     @property
     def velocity_local(self) -> Vector:
@@ -50,13 +52,14 @@ class TemplateTrajectory:
         self.filter.reset(np.array([f, lat, w]), np.array([df, dlat, start.acceleration[3]]))
         self.template = np.array([f, lat, w])
 
-    def step(self, template: Vector) -> DesiredTrajectory:
+    def step(self, template: Vector | Sequence[float]) -> DesiredTrajectory:
         """Advance one period with template V held; return the new Xd sample."""
         self.template = template
         previous = self.sample
         dt = self.period_s
         # The filter's output is Vd_l; its rate is the local acceleration of Xd.
-        (vf, vl, w), (af, al, aw) = self.filter.step_values(np.asarray(template).tolist())
+        values = template if isinstance(template, tuple) else np.asarray(template).tolist()
+        (vf, vl, w), (af, al, aw) = self.filter.step_values(values)
         # Heading first (trapezoid), then the position with the velocity rotated at the new
         # heading; scalar code, as this runs at control rate on three numbers.
         px, py, pz, yaw0 = previous.position.tolist()

@@ -85,7 +85,14 @@ class CarryController:
     def _guard(self, force: Vector, time_s: float) -> Vector:
         """Replace a non-finite measurement by the last finite one; log fault start and end."""
         values = np.asarray(force, dtype=float).reshape(-1).tolist()
-        finite = len(values) == 4 and all(math.isfinite(v) for v in values)
+        isfinite = math.isfinite
+        finite = (
+            len(values) == 4
+            and isfinite(values[0])
+            and isfinite(values[1])
+            and isfinite(values[2])
+            and isfinite(values[3])
+        )
         if finite != (not self._fault):
             self._fault = not finite
             if self._fault:
@@ -144,16 +151,18 @@ class CarryController:
         self, force: Vector, primitive: Primitive | None, template: Vector, planner: str
     ) -> ControllerOutput:
         d = self._desired
-        drive = (
-            self.law.last_drive
-            if self.running
-            else self.law.drive(d.position, d.velocity, d.acceleration)
-        )
+        law = self.law
+        if self.running:
+            equilibrium = law.last_equilibrium
+        else:
+            equilibrium = law.equilibrium(
+                law.drive(d.position, d.velocity, d.acceleration), d.position
+            )
         return ControllerOutput(
-            position=self.law.state.position,
-            velocity=self.law.state.velocity,
+            position=law.state.position,
+            velocity=law.state.velocity,
             desired=d,
-            equilibrium=self.law.equilibrium(drive, d.position),
+            equilibrium=equilibrium,
             force_used=force,
             primitive=primitive,
             template=template,

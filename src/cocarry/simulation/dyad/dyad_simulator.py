@@ -105,7 +105,7 @@ class DyadSimulator(SimulationHost):
         self.step_index = 0
         self.done = False
         self.partner_wrench = np.zeros(4)
-        self.true_wrench = np.zeros(4)
+        self.true_wrench: list[float] = [0.0, 0.0, 0.0, 0.0]
         self.joystick: JoystickState = RELEASED
         self._robot_offset = scenario.robot.footprint_offset_m
         self._robot_radius = scenario.robot.footprint_radius_m
@@ -130,15 +130,17 @@ class DyadSimulator(SimulationHost):
         if self.leader_device is not None:
             self.joystick = self.leader_device.read(t, self.observation())
         out = self.controller.step(t, force, self.joystick)
-        self.servo.step(out.position)
-        pose, vel, acc = self.servo.pose, self.servo.velocity, self.servo.acceleration
+        # Inside the host the hands' and the table's four numbers stay plain lists.
+        pose = self.servo.step(out.position)
+        vel, acc = self.servo.velocity, self.servo.acceleration
         grasp_pose, grasp_vel = self.table.partner_grasp(pose, vel)
         if self.partner is not None:
-            self.partner_wrench = self.partner.step(t, GraspState(grasp_pose, grasp_vel), out.role)
+            grasp = GraspState(np.array(grasp_pose), np.array(grasp_vel))
+            self.partner_wrench = self.partner.step(t, grasp, out.role)
         self.true_wrench = self.table.robot_wrench(pose, acc, vel, self.partner_wrench)
         self.sensor.push(self.true_wrench)
 
-        px, py, _, yaw = pose.tolist()
+        px, py, _, yaw = pose
         ux, uy = math.cos(yaw), math.sin(yaw)
         h = self.monitor.table_half[0]
         if (
@@ -156,7 +158,7 @@ class DyadSimulator(SimulationHost):
         partner_body = None
         if self.partner is not None:
             ahead = self._partner_offset
-            gx, gy = float(grasp_pose[0]), float(grasp_pose[1])
+            gx, gy = grasp_pose[0], grasp_pose[1]
             partner_body = (gx + ahead * ux, gy + ahead * uy)
         m = self.monitor
         contacts = m.check(t, (px + h * ux, py + h * uy), yaw, robot_body, partner_body)

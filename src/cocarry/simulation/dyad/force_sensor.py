@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
+from cocarry.errors import InvalidParameter
 from cocarry.simulation.noise_block import NoiseBlock
 
 Vector = NDArray[np.float64]
@@ -34,9 +36,15 @@ class ForceSensor:
         initial: Vector,
     ) -> None:
         self.noise_std = np.asarray(noise_std, dtype=float)
+        if self.noise_std.shape != (4,):
+            raise InvalidParameter(
+                "robot.force_noise_std", self.noise_std.tolist(), "4 values (fx, fy, fz, tau_z)"
+            )
+        if np.shape(initial) != (4,):
+            raise InvalidParameter("initial", initial, "4 values (fx, fy, fz, tau_z)")
         delay = round(latency_s / period_s)
-        self._buffer: deque[Vector] = deque(
-            [np.array(initial, dtype=float)] * (delay + 1), maxlen=delay + 1
+        self._buffer: deque[list[float]] = deque(
+            [[float(v) for v in initial]] * (delay + 1), maxlen=delay + 1
         )
         self._alpha = -math.expm1(-2.0 * math.pi * cutoff_hz * period_s)
         self._noise = NoiseBlock(rng, 4)
@@ -44,18 +52,25 @@ class ForceSensor:
         self._value = [float(v) for v in initial]
         self.value = np.array(self._value)
 
-    def push(self, true_wrench: Vector) -> None:
-        """Feed the true wrench of the tick that just ended."""
-        self._buffer.append(np.asarray(true_wrench, dtype=float))
+    def push(self, true_wrench: Vector | Sequence[float]) -> None:
+        """Feed the true wrench (fx, fy, fz, tau_z) of the tick that just ended."""
+        if isinstance(true_wrench, np.ndarray):
+            self._buffer.append(true_wrench.astype(float).tolist())
+        else:
+            self._buffer.append(list(true_wrench))
 
     def read(self) -> Vector:
         """The measurement available now."""
-        true = self._buffer[0].tolist()
-        noise = self._noise.row()
+        x0, x1, x2, x3 = self._buffer[0]
+        n0, n1, n2, n3 = self._noise.row()
+        s0, s1, s2, s3 = self._sigma
+        v0, v1, v2, v3 = self._value
         a = self._alpha
         self._value = [
-            v + a * (x + s * n - v)
-            for v, x, s, n in zip(self._value, true, self._sigma, noise, strict=True)
+            v0 + a * (x0 + s0 * n0 - v0),
+            v1 + a * (x1 + s1 * n1 - v1),
+            v2 + a * (x2 + s2 * n2 - v2),
+            v3 + a * (x3 + s3 * n3 - v3),
         ]
         self.value = np.array(self._value)
         return self.value

@@ -7,6 +7,7 @@ further along the table's axis, which is the robot's frontal axis.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,12 @@ from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.parameters import Parameters, param
 
 Vector = NDArray[np.float64]
+#: Four numbers (x, y, z, yaw): a list inside the dyad host, an array from elsewhere.
+Values = Vector | Sequence[float]
+
+
+def _floats(values: Values) -> Sequence[float]:
+    return values.tolist() if isinstance(values, np.ndarray) else values
 
 
 @dataclass(frozen=True)
@@ -41,19 +48,19 @@ class TableBody:
         self.half_extents = np.array([0.5 * params.length_m, 0.5 * params.width_m])
         self._yaw_inertia = params.yaw_inertia_center
 
-    def partner_grasp(self, pose: Vector, velocity: Vector) -> tuple[Vector, Vector]:
+    def partner_grasp(self, pose: Values, velocity: Values) -> tuple[list[float], list[float]]:
         """Pose (x, y, z, yaw) and velocity of the partner's grasp point."""
-        x, y, z, yaw = pose.tolist()
-        vx, vy, vz, w = velocity.tolist()
+        x, y, z, yaw = _floats(pose)
+        vx, vy, vz, w = _floats(velocity)
         c, s = math.cos(yaw), math.sin(yaw)
         length = self.params.length_m
-        p = np.array([x + length * c, y + length * s, z, yaw])
-        v = np.array([vx - length * w * s, vy + length * w * c, vz, w])
+        p = [x + length * c, y + length * s, z, yaw]
+        v = [vx - length * w * s, vy + length * w * c, vz, w]
         return p, v
 
     def robot_wrench(
-        self, pose: Vector, acceleration: Vector, velocity: Vector, partner_wrench: Vector
-    ) -> Vector:
+        self, pose: Values, acceleration: Values, velocity: Values, partner_wrench: Values
+    ) -> list[float]:
         """The wrench (fx, fy, fz, tau_z) at X that the robot's hands apply on the table.
 
         The table's motion is imposed by the hands; the partner applies ``partner_wrench``
@@ -65,9 +72,9 @@ class TableBody:
         h = 0.5 * p.length_m
         yaw = float(pose[3])
         c, s = math.cos(yaw), math.sin(yaw)
-        ax, ay, az, dw = acceleration.tolist()
+        ax, ay, az, dw = _floats(acceleration)
         w = float(velocity[3])
-        hx, hy, hz, htau = partner_wrench.tolist()
+        hx, hy, hz, htau = _floats(partner_wrench)
         # Acceleration of the centre: a_X + h (dw u_perp - w^2 u).
         acx = ax + h * (-dw * s - w * w * c)
         acy = ay + h * (dw * c - w * w * s)
@@ -78,4 +85,4 @@ class TableBody:
         u_cross_fr = c * fy - s * fx
         u_cross_fh = c * hy - s * hx
         tau = self._yaw_inertia * dw - htau + h * u_cross_fr - h * u_cross_fh
-        return np.array([fx, fy, fz, tau])
+        return [fx, fy, fz, tau]

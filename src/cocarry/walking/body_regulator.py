@@ -80,21 +80,23 @@ class BodyFollowsHandsRegulator:
             hands_velocity_world: Optional (vx [m/s], vy [m/s], wz [rad/s]) of the hands in
                 the world frame, for the feed-forward; estimated from the poses if None.
         """
-        if len(hands_pose_world) != 3 or not all(math.isfinite(v) for v in hands_pose_world):
+        # A sum is finite only if every term is (inf - inf and anything + nan are nan).
+        if len(hands_pose_world) != 3 or not math.isfinite(sum(hands_pose_world)):
             raise InvalidParameter("hands_pose_world", hands_pose_world, "three finite numbers")
         if hands_velocity_world is not None and (
-            len(hands_velocity_world) != 3
-            or not all(math.isfinite(v) for v in hands_velocity_world)
+            len(hands_velocity_world) != 3 or not math.isfinite(sum(hands_velocity_world))
         ):
             raise InvalidParameter(
                 "hands_velocity_world", hands_velocity_world, "three finite numbers"
             )
         p = self.params
-        hx, hy, hyaw = (float(v) for v in hands_pose_world)
+        hx, hy, hyaw = hands_pose_world
+        hx, hy, hyaw = float(hx), float(hy), float(hyaw)
         desired_x = hx - p.hands_offset_m * math.cos(hyaw)
         desired_y = hy - p.hands_offset_m * math.sin(hyaw)
-        ex_w = desired_x - float(walking_state.com_position[0])
-        ey_w = desired_y - float(walking_state.com_position[1])
+        com_x, com_y, _ = walking_state.com_position.tolist()
+        ex_w = desired_x - com_x
+        ey_w = desired_y - com_y
         yaw = walking_state.body_yaw
         c, s = math.cos(yaw), math.sin(yaw)
         ex, ey = c * ex_w + s * ey_w, -s * ex_w + c * ey_w
@@ -157,7 +159,10 @@ class BodyFollowsHandsRegulator:
         )
         tau = self.params.feedforward_time_constant_s
         k = dt / (tau + dt)
-        self._hands_velocity = tuple(  # type: ignore[assignment]
-            v + k * (r - v) for v, r in zip(self._hands_velocity, raw, strict=True)
+        vx, vy, wz = self._hands_velocity
+        self._hands_velocity = (
+            vx + k * (raw[0] - vx),
+            vy + k * (raw[1] - vy),
+            wz + k * (raw[2] - wz),
         )
         return self._hands_velocity

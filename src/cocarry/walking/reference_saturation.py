@@ -40,6 +40,12 @@ class ReferenceSaturation:
 
     def step(self, reference_local: tuple[float, float, float]) -> tuple[float, float, float]:
         """The reference within limits (vx [m/s], vy [m/s], wz [rad/s])."""
+        if type(reference_local) is tuple and len(reference_local) == 3 and not any(self.saturated):
+            # The usual tick: three finite numbers within the limits, nothing to log.
+            vx, vy, wz = reference_local
+            (x0, x1), (y0, y1), (w0, w1) = self.bounds
+            if x0 <= vx <= x1 and y0 <= vy <= y1 and w0 <= wz <= w1 and not self.non_finite:
+                return (float(vx), float(vy), float(wz))
         try:
             values = [float(v) for v in reference_local]
         except (TypeError, ValueError):

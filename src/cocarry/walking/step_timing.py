@@ -169,7 +169,15 @@ class StepTiming:
     def following(self, state: TimingState, walking_requested: bool) -> TimingState:
         """The next interval, the event being the request at the boundary."""
         if state.samples_left > 1 and state.phase is not TimingPhase.STANDING:
-            return replace(state, samples_left=state.samples_left - 1)
+            # replace(state, samples_left=...) spelt out: this runs N times per MPC sample.
+            return TimingState(
+                state.phase,
+                state.samples_left - 1,
+                state.support_side,
+                state.step_index,
+                state.stop_ready,
+                state.closing_step_min,
+            )
         target = _ELAPSED.get((state.phase, self.event(walking_requested, state)))
         if target is None:
             # Only an immediate transition leaves this state: see on_request.

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -9,33 +11,26 @@ FloatArray = NDArray[np.float64]
 
 
 def quintic_step(
-    position: FloatArray,
-    velocity: FloatArray,
-    acceleration: FloatArray,
-    target: FloatArray,
+    position: Sequence[float],
+    velocity: Sequence[float],
+    acceleration: Sequence[float],
+    target: Sequence[float],
     time_left_s: float,
     dt: float,
-) -> tuple[FloatArray, FloatArray, FloatArray]:
+) -> tuple[list[float], list[float], list[float]]:
     """Advance by ``dt`` along the quintic that reaches ``target`` at rest in ``time_left_s``.
 
     The quintic starts from the current position, velocity and acceleration and ends at the
     target with zero velocity and acceleration, so re-planning every tick keeps the motion
-    twice differentiable.
+    twice differentiable. Per component on plain floats: three numbers at control rate.
     """
     if time_left_s <= dt + 1e-12:
-        zero = np.zeros_like(position)
-        return np.array(target, dtype=float), zero, zero.copy()
+        n = len(target)
+        return [float(v) for v in target], [0.0] * n, [0.0] * n
     T = time_left_s
     t = dt
     pos, vel, acc = [], [], []
-    # Per component on plain floats: three numbers at control rate.
-    for p0, v0, a0, p1 in zip(
-        np.asarray(position).tolist(),
-        np.asarray(velocity).tolist(),
-        np.asarray(acceleration).tolist(),
-        np.asarray(target).tolist(),
-        strict=True,
-    ):
+    for p0, v0, a0, p1 in zip(position, velocity, acceleration, target, strict=True):
         d = p1 - p0 - v0 * T - a0 * T * T / 2
         e = -v0 - a0 * T
         f = -a0
@@ -46,7 +41,7 @@ def quintic_step(
         pos.append(p0 + v0 * t + a0 * t * t / 2 + c3 * t**3 + c4 * t**4 + c5 * t**5)
         vel.append(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t**3 + 5 * c5 * t**4)
         acc.append(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t**3)
-    return np.array(pos), np.array(vel), np.array(acc)
+    return pos, vel, acc
 
 
 class SwingTrajectory:
@@ -62,23 +57,24 @@ class SwingTrajectory:
         self.lift_height_m = float(lift_height_m)
         self.duration_s = 0.0
         self.elapsed_s = 0.0
-        self._pos = np.zeros(3)
-        self._vel = np.zeros(3)
-        self._acc = np.zeros(3)
+        self._pos = [0.0, 0.0, 0.0]
+        self._vel = [0.0, 0.0, 0.0]
+        self._acc = [0.0, 0.0, 0.0]
 
-    def start(self, pose_xy_yaw: FloatArray, duration_s: float) -> None:
+    def start(self, pose_xy_yaw: FloatArray | Sequence[float], duration_s: float) -> None:
         """Lift off from ``pose_xy_yaw`` (x [m], y [m], yaw [rad]) for ``duration_s`` [s]."""
-        self._pos = np.array(pose_xy_yaw, dtype=float)
-        self._vel = np.zeros(3)
-        self._acc = np.zeros(3)
+        self._pos = [float(v) for v in pose_xy_yaw]
+        self._vel = [0.0, 0.0, 0.0]
+        self._acc = [0.0, 0.0, 0.0]
         self.duration_s = float(duration_s)
         self.elapsed_s = 0.0
 
-    def step(self, target_xy_yaw: FloatArray, dt: float) -> FloatArray:
+    def step(self, target_xy_yaw: FloatArray | Sequence[float], dt: float) -> FloatArray:
         """Advance by ``dt`` [s] towards the landing; returns the pose (x, y, z, yaw)."""
         time_left = self.duration_s - self.elapsed_s
+        target = target_xy_yaw.tolist() if isinstance(target_xy_yaw, np.ndarray) else target_xy_yaw
         self._pos, self._vel, self._acc = quintic_step(
-            self._pos, self._vel, self._acc, np.asarray(target_xy_yaw, float), time_left, dt
+            self._pos, self._vel, self._acc, target, time_left, dt
         )
         self.elapsed_s = min(self.elapsed_s + dt, self.duration_s)
         return self.pose()
@@ -87,9 +83,10 @@ class SwingTrajectory:
         """Current pose (x, y, z, yaw)."""
         s = self.elapsed_s / self.duration_s if self.duration_s > 0 else 1.0
         z = 16.0 * self.lift_height_m * s * s * (1.0 - s) ** 2
-        return np.array([self._pos[0], self._pos[1], z, self._pos[2]])
+        x, y, yaw = self._pos
+        return np.array([x, y, z, yaw])
 
     @property
     def velocity(self) -> FloatArray:
         """Horizontal velocity (x [m/s], y [m/s], yaw [rad/s])."""
-        return self._vel.copy()
+        return np.array(self._vel)

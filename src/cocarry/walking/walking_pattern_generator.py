@@ -97,6 +97,10 @@ class WalkingPatternGenerator:
         self.ticks_per_sample = round(ratio)
         self.lipm = LinearInvertedPendulum(p.com_height_m, p.gravity_m_s2)
         self._A_tick, self._B_tick = self.lipm.transition(control_period_s)
+        # The same transition on floats, for the per-tick integration.
+        self._tick_a = (float(self._A_tick[0, 1]), float(self._A_tick[0, 2]))
+        self._tick_b = tuple(self._B_tick.tolist())
+        self._zmp_gain = float(self.lipm.zmp_row[2])
         self.timing = StepTiming(p)
         self.mpc = WalkingMPC(p, solver)
         self.orientation_qp = FootstepOrientationQP(p, self.mpc.solver)
@@ -169,7 +173,14 @@ class WalkingPatternGenerator:
         if self._tick == 0:
             self._sample(reference)
         dt = self.control_period_s
-        self.com = self.com @ self._A_tick.T + self.jerk[:, None] * self._B_tick
+        # Exact integration over the tick under the held jerk: c+ = A c + B j, per axis.
+        a01, a02 = self._tick_a
+        b0, b1, b2 = self._tick_b
+        jerk = self.jerk.tolist()
+        com = []
+        for (c, v, a), j in zip(self.com.tolist(), jerk, strict=True):
+            com.append([c + a01 * v + a02 * a + b0 * j, v + a01 * a + b1 * j, a + b2 * j])
+        self.com = np.array(com)
         self.body_yaw += reference[2] * dt
         if self.timing_state.is_swing:
             side = self.timing_state.support_side.other
@@ -182,12 +193,14 @@ class WalkingPatternGenerator:
         """The current walking state."""
         h = self.params.com_height_m
         last = self._last
+        (cx, vx, ax), (cy, vy, ay) = self.com.tolist()
+        k = self._zmp_gain
         return WalkingState(
             time_s=self.time_s,
-            com_position=np.array([self.com[0, 0], self.com[1, 0], h]),
-            com_velocity=np.array([self.com[0, 1], self.com[1, 1], 0.0]),
-            com_acceleration=np.array([self.com[0, 2], self.com[1, 2], 0.0]),
-            zmp=self.lipm.zmp(self.com),
+            com_position=np.array([cx, cy, h]),
+            com_velocity=np.array([vx, vy, 0.0]),
+            com_acceleration=np.array([ax, ay, 0.0]),
+            zmp=np.array([cx + k * ax, cy + k * ay]),  # z = c - (h / g) c''
             left_foot_pose=self.feet[FootSide.LEFT].copy(),
             right_foot_pose=self.feet[FootSide.RIGHT].copy(),
             support_phase=self.timing_state.support_phase,

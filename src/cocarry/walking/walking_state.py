@@ -14,9 +14,12 @@ from cocarry.walking.support_phase import SupportPhase
 FloatArray = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class WalkingState:
     """The walking pattern at one control tick, world frame.
+
+    A value: the generator makes a new one every tick and never changes one it handed out
+    (not frozen, as a frozen dataclass costs three times as much to build at control rate).
 
     Attributes:
         time_s: Generator time [s].

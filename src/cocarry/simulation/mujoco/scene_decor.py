@@ -7,28 +7,38 @@ from collections.abc import Callable, Sequence
 
 import mujoco
 
+from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.simulation.mujoco.partner_figure import FIGURE_ROOT, PartnerFigure
 from cocarry.simulation.world.wall import Wall
 
 WALL_HEIGHT_M = 1.0
 WALL_RGBA = (0.75, 0.72, 0.65, 0.55)
-PARTNER_BODY = "partner_body"
-# A simple standing person: legs, torso and head capsules, 1.7 m tall, facing -x of its frame
-# (towards the table when the table points along +x from the robot).
-_PERSON_GEOMS = (
-    ("partner_legs", mujoco.mjtGeom.mjGEOM_CAPSULE, (0.11, 0.40, 0.0), (0.0, 0.0, 0.50)),
-    ("partner_torso", mujoco.mjtGeom.mjGEOM_CAPSULE, (0.17, 0.22, 0.0), (0.0, 0.0, 1.20)),
-    ("partner_head", mujoco.mjtGeom.mjGEOM_SPHERE, (0.11, 0.0, 0.0), (0.0, 0.0, 1.60)),
-)
+#: The mocap body at the partner's feet; the figure faces its -x (towards the table when the
+#: frame's yaw is the table's).
+PARTNER_BODY = FIGURE_ROOT
+#: The statue's body is this far behind its hands [m]: the partner model's default.
+STATUE_HANDS_OFFSET_M = HumanParameters().footprint_offset_m
 
 
 def scenario_scene_editor(
-    walls: Sequence[Wall], partner_body: bool = True
+    walls: Sequence[Wall],
+    partner_body: bool = True,
+    partner_figure: PartnerFigure | None = None,
 ) -> Callable[[mujoco.MjSpec], None]:
-    """An ``MjSpec`` edit adding the walls (boxes) and a mocap partner body, collision-free.
+    """An ``MjSpec`` edit adding the walls (boxes) and the partner's body, collision-free.
 
-    Walls and the partner's body are for rendering only (``contype = conaffinity = 0``):
-    collisions with walls are checked on footprints by :class:`WorldMap`, as in the dyad
-    simulator, so the two backends count them the same way.
+    Walls and the partner's body are for rendering only (``contype = conaffinity = 0``, no
+    mass): collisions with walls are checked on footprints by :class:`WorldMap`, as in the
+    dyad simulator, so the two backends count them the same way.
+
+    The partner's body is the example-robot-data human (:class:`PartnerFigure`), rooted at the
+    mocap body :data:`PARTNER_BODY`:
+
+    * with ``partner_figure``, articulated: one mocap body per segment, posed each tick by
+      ``partner_figure.pose`` (after ``partner_figure.bind(model)``);
+    * else, if ``partner_body``, a statue standing :data:`STATUE_HANDS_OFFSET_M` behind the
+      scene's partner hands (``partner_hands``, at their height), moved by setting the
+      position and yaw of :data:`PARTNER_BODY` alone.
     """
 
     def edit(spec: mujoco.MjSpec) -> None:
@@ -47,18 +57,14 @@ def scenario_scene_editor(
                 conaffinity=0,
                 group=1,
             )
-        if partner_body:
-            body = world.add_body(name=PARTNER_BODY, mocap=True)
-            for name, kind, size, pos in _PERSON_GEOMS:
-                body.add_geom(
-                    name=name,
-                    type=kind,
-                    size=list(size),
-                    pos=list(pos),
-                    rgba=[0.25, 0.4, 0.75, 1.0],
-                    contype=0,
-                    conaffinity=0,
-                    group=1,
-                )
+        if partner_figure is not None:
+            partner_figure.add_articulated(spec)
+        elif partner_body:
+            height = float(spec.body("partner_hands").pos[2])
+            hands = [
+                (-STATUE_HANDS_OFFSET_M, float(spec.geom(f"partner_hand_{side}").pos[1]), height)
+                for side in ("left", "right")
+            ]
+            PartnerFigure().add_statue(spec, hands[0], hands[1])
 
     return edit

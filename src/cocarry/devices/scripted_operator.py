@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from cocarry.devices.input_device import InputDevice
-from cocarry.devices.joystick_state import Button, JoystickState
+from cocarry.devices.joystick_state import RELEASED, Button, JoystickState
 from cocarry.devices.scripted_timeline import BUTTON_NAMES
-from cocarry.errors import InvalidParameter
+from cocarry.errors import CocarryError, InvalidParameter
 from cocarry.parameters import Parameters, param
 
 log = logging.getLogger(__name__)
@@ -84,13 +84,7 @@ class ScriptedOperator(InputDevice):
         while not self.finished:
             if self._step_started is None:
                 self._step_started = t
-            signals = dict(observation)
-            signals["t"] = t
-            signals["elapsed"] = t - self._step_started
-            if all(
-                cmp(float(signals[name]), value)
-                for name, cmp, value in self._conditions[self.index]
-            ):
+            if self._holds(self._conditions[self.index], t, t - self._step_started, observation):
                 log.info(
                     "t=%.3f s: operator step %d done (%s)",
                     t,
@@ -101,4 +95,29 @@ class ScriptedOperator(InputDevice):
                 self._step_started = None
                 continue
             return self._states[self.index]
-        return JoystickState()
+        return RELEASED
+
+    @staticmethod
+    def _holds(
+        clauses: Sequence[tuple[str, Callable[[float, float], bool], float]],
+        t: float,
+        elapsed: float,
+        observation: Mapping[str, Any],
+    ) -> bool:
+        """All clauses of a step's condition hold for this observation."""
+        for name, cmp, value in clauses:
+            if name == "t":
+                signal = t
+            elif name == "elapsed":
+                signal = elapsed
+            else:
+                try:
+                    signal = float(observation[name])
+                except KeyError:
+                    raise CocarryError(
+                        f"the host's observation has no signal {name!r} for the scripted "
+                        f"operator (it gives: {', '.join(sorted(observation))})"
+                    ) from None
+            if not cmp(signal, value):
+                return False
+        return True

@@ -29,18 +29,20 @@ def quintic_step(
         return [float(v) for v in target], [0.0] * n, [0.0] * n
     T = time_left_s
     t = dt
+    T3, T4, T5 = T**3, T**4, T**5
+    t3, t4, t5 = t**3, t**4, t**5
     pos, vel, acc = [], [], []
     for p0, v0, a0, p1 in zip(position, velocity, acceleration, target, strict=True):
         d = p1 - p0 - v0 * T - a0 * T * T / 2
         e = -v0 - a0 * T
         f = -a0
         # The cubic, quartic and quintic coefficients from the end conditions.
-        c3 = (10 * d - 4 * e * T + f * T * T / 2) / T**3
-        c4 = (-15 * d + 7 * e * T - f * T * T) / T**4
-        c5 = (6 * d - 3 * e * T + f * T * T / 2) / T**5
-        pos.append(p0 + v0 * t + a0 * t * t / 2 + c3 * t**3 + c4 * t**4 + c5 * t**5)
-        vel.append(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t**3 + 5 * c5 * t**4)
-        acc.append(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t**3)
+        c3 = (10 * d - 4 * e * T + f * T * T / 2) / T3
+        c4 = (-15 * d + 7 * e * T - f * T * T) / T4
+        c5 = (6 * d - 3 * e * T + f * T * T / 2) / T5
+        pos.append(p0 + v0 * t + a0 * t * t / 2 + c3 * t3 + c4 * t4 + c5 * t5)
+        vel.append(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t3 + 5 * c5 * t4)
+        acc.append(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t3)
     return pos, vel, acc
 
 

@@ -37,6 +37,9 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+from robot_data import find_robot_data, write_xml  # noqa: E402  (models/robot_data.py)
+
 URDF_RELATIVE = Path("robots/human.urdf")
 PACKAGE_PREFIX = "package://example-robot-data/robots/human_description/"
 # ISB link frames (X forward, Y up, Z right) to MuJoCo's world (X forward, Y left, Z up):
@@ -298,17 +301,7 @@ class Converter:
 
 
 def find_human_description() -> Path:
-    for entry in sys.path:
-        candidate = Path(entry) / "cmeel.prefix/share/example-robot-data/robots/human_description"
-        if candidate.is_dir():
-            return candidate
-    raise SystemExit("example-robot-data is not installed: run `uv sync` first")
-
-
-def write_xml(root: ET.Element, path: Path, header: str) -> None:
-    ET.indent(root, space="  ")
-    text = ET.tostring(root, encoding="unicode")
-    path.write_text(f"<!-- {header} -->\n{text}\n")
+    return find_robot_data("human_description")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -33,6 +33,9 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+from robot_data import find_robot_data, write_xml  # noqa: E402  (models/robot_data.py)
+
 MODELS = HERE.parent
 URDF_NAME = "talos_reduced.urdf"
 SRDF_NAME = "talos.srdf"
@@ -448,17 +451,7 @@ class Converter:
 
 
 def find_talos_data() -> Path:
-    for entry in sys.path:
-        candidate = Path(entry) / "cmeel.prefix/share/example-robot-data/robots/talos_data"
-        if candidate.is_dir():
-            return candidate
-    raise SystemExit("example-robot-data is not installed: run `uv sync` first")
-
-
-def write_xml(root: ET.Element, path: Path, header: str) -> None:
-    ET.indent(root, space="  ")
-    text = ET.tostring(root, encoding="unicode")
-    path.write_text(f"<!-- {header} -->\n{text}\n")
+    return find_robot_data("talos_data")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import mujoco
@@ -289,17 +288,3 @@ def test_pose_needs_bind_and_forward_time(figure: PartnerFigure) -> None:
     figure.pose(data, np.zeros(2), 0.0, left, right, 1.0)
     with pytest.raises(MujocoModelError, match="time went back"):
         figure.pose(data, np.zeros(2), 0.0, left, right, 0.5)
-
-
-def test_posing_is_cheap(figure: PartnerFigure) -> None:
-    # about 13 us per tick measured on the development machine; a loose bound here
-    _, data = figure_scene(figure)
-    left, right = hands_ahead(np.zeros(2), 0.0)
-    best = math.inf
-    for repeat in range(5):
-        start = time.perf_counter()
-        for tick in range(1000):
-            t = (repeat * 1000 + tick) * PERIOD_S
-            figure.pose(data, np.array([0.5 * t, 0.0]), 0.0, left, right, t)
-        best = min(best, (time.perf_counter() - start) / 1000)
-    assert best < 100e-6

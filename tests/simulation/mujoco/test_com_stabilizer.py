@@ -14,8 +14,10 @@ HEIGHT = 0.87
 OMEGA = math.sqrt(9.81 / HEIGHT)
 
 
-def _stabilizer(gain: float = 0.5) -> ComStabilizer:
-    return ComStabilizer(BalanceParameters(dcm_feedback_gain=gain), 90.0, HEIGHT, 0.005)
+def _stabilizer(gain: float = 0.5, cutoff_hz: float | None = None) -> ComStabilizer:
+    # unfiltered unless asked: the static checks below read one tick
+    parameters = BalanceParameters(dcm_feedback_gain=gain, dcm_filter_cutoff_hz=cutoff_hz)
+    return ComStabilizer(parameters, 90.0, HEIGHT, 0.005)
 
 
 def _step(
@@ -74,3 +76,27 @@ def test_the_correction_is_bounded() -> None:
     )
     bound = BalanceParameters().max_com_offset_m
     assert np.linalg.norm(target - [1.0, 0.1]) == pytest.approx(bound)
+
+
+def test_the_dcm_offset_is_low_passed() -> None:
+    # a constant lean of 3 cm: the offset rises as a first-order low-pass towards -k e
+    stabilizer = _stabilizer(gain=0.5, cutoff_hz=10.0)
+    alpha = -math.expm1(-2.0 * math.pi * 10.0 * 0.005)
+    lean = (np.array([1.0, 0.13, HEIGHT]), np.array([0.2, 0.0, 0.0]), (1.0, 0.0, 0.3))
+    first = _step(stabilizer, *lean)
+    assert first[1] - 0.1 == pytest.approx(-alpha * 0.5 * 0.03, abs=1e-12)
+    for _ in range(200):
+        settled = _step(stabilizer, *lean)
+    assert settled[1] == pytest.approx(0.1 - 0.5 * 0.03, abs=1e-9)
+    # off while standing: the offset decays to zero instead of jumping
+    standing = stabilizer.step(
+        np.array([1.0, 0.1, HEIGHT]),
+        np.array([0.2, 0.0, 0.0]),
+        *lean[:2],
+        np.zeros(3),
+        np.zeros(3),
+        (1.0, 0.0, 0.3),
+        lean[2],
+        feedback=False,
+    )
+    assert standing[1] - 0.1 == pytest.approx(-(1.0 - alpha) * 0.5 * 0.03, abs=1e-9)

@@ -153,10 +153,10 @@ def test_render_a_few_frames(tmp_path) -> None:
 
 
 # slow: about 5 s (straight_walk), 12 s (two_doors), 5 s (side_step), 3 s (turn_in_place)
-_FALLS_AFTER_THE_GOAL = pytest.mark.xfail(
+_GAP_TOO_LARGE = pytest.mark.xfail(
     strict=True,
-    reason="known issue 4 gap: the robot falls standing in the final stop, after the goal "
-    "(the run now lasts until the scripts end, as on the dyad)",
+    reason="known issue 4 gap: no fall any more, but the hands lag X by 0.118 m at the end of "
+    "the first turn (spurious cues in the stop that follows)",
 )
 
 
@@ -165,8 +165,8 @@ _FALLS_AFTER_THE_GOAL = pytest.mark.xfail(
     [
         "straight_walk",
         "two_doors",
-        pytest.param("side_step", marks=_FALLS_AFTER_THE_GOAL),
-        pytest.param("turn_in_place", marks=_FALLS_AFTER_THE_GOAL),
+        "side_step",
+        pytest.param("turn_in_place", marks=_GAP_TOO_LARGE),
     ],
 )
 def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
@@ -187,8 +187,8 @@ def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
 @pytest.mark.parametrize(
     "name",
     [
-        pytest.param("stop_and_go", marks=_FALLS_AFTER_THE_GOAL),
-        pytest.param("walk_turn", marks=_FALLS_AFTER_THE_GOAL),
+        "stop_and_go",
+        "walk_turn",
     ],
 )
 def test_scenario_completes_without_falling_on_the_humanoid(name: str) -> None:

@@ -24,7 +24,8 @@ class ComStabilizer:
     that the vertical load does not move the real ZMP (the horizontal term ``F_h X_z`` is left
     out: it closes a positive loop through the compliant arms). The DCM feedback moves it further by
     ``-k (xi - xi_ref)``, ``xi = c + dc / omega``, which shifts the real ZMP against the
-    divergence (the servos are stiff: a CoM target shift is a ZMP shift).
+    divergence (the servos are stiff: a CoM target shift is a ZMP shift). The DCM offset is
+    low-passed (``dcm_filter_cutoff_hz``).
 
     The DCM error is measured **relative to the support** (the stance foot, or the middle of
     the feet in double support), in the support's frame: the measured DCM relative to the
@@ -54,6 +55,8 @@ class ComStabilizer:
         self._weight_n = robot_mass_kg * gravity_m_s2
         self._omega = math.sqrt(gravity_m_s2 / com_height_m)
         self._alpha = -math.expm1(-2.0 * math.pi * parameters.load_filter_cutoff_hz * period_s)
+        cutoff = parameters.dcm_filter_cutoff_hz
+        self._dcm_alpha = 1.0 if cutoff is None else -math.expm1(-2.0 * math.pi * cutoff * period_s)
         self.load_offset_m = np.zeros(2)
         self.dcm_offset_m = np.zeros(2)
         self.dcm_error_m = np.zeros(2)
@@ -118,7 +121,11 @@ class ComStabilizer:
         else:
             error = xi - xi_ref
         self.dcm_error_m = error
-        self.dcm_offset_m = -p.dcm_feedback_gain * error if feedback else np.zeros(2)
+        target = -p.dcm_feedback_gain * error if feedback else np.zeros(2)
+        # low-passed: the measured CoM velocity answers a CoM target step within a tick, so
+        # the unfiltered feedback closed a loop at the control rate (the joint targets and
+        # the wrist force alternated tick to tick, +-16 N, measured)
+        self.dcm_offset_m = self.dcm_offset_m + self._dcm_alpha * (target - self.dcm_offset_m)
         offset = self.load_offset_m + self.dcm_offset_m
         norm = float(np.linalg.norm(offset))
         if norm > p.max_com_offset_m:

@@ -13,6 +13,7 @@ from cocarry.errors import SolverFailure
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel, warning_counts
 from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters, TableParameters
 from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator, add_sole_sensors
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
 from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
@@ -46,6 +47,16 @@ def stiffen_servos(spec: mujoco.MjSpec, scale: float) -> None:
             actuator.gainprm[0] *= scale
             actuator.biasprm[1] *= scale
             actuator.biasprm[2] *= scale
+
+
+#: Geoms of the feet-floor contacts (the table top keeps the floor's setting too).
+FOOT_CONTACT_GEOMS = ("left_foot", "right_foot", "floor")
+
+
+def stiffen_foot_contacts(spec: mujoco.MjSpec, time_constant_s: float) -> None:
+    """Give the feet and the floor a critically damped contact of ``time_constant_s``."""
+    for name in FOOT_CONTACT_GEOMS:
+        spec.geom(name).solref = [time_constant_s, 1.0]
 
 
 def transform(position_world: np.ndarray, yaw_rad: float) -> np.ndarray:
@@ -94,17 +105,21 @@ class HumanoidHost:
         def edit(spec: mujoco.MjSpec) -> None:
             edit_table(spec)
             stiffen_servos(spec, p.leg_servo_stiffness_scale)
+            stiffen_foot_contacts(spec, p.foot_contact_time_constant_s)
+            add_sole_sensors(spec)
             if scene_edit is not None:
                 scene_edit(spec)
 
         self.scene = HumanoidModel.load("scene", edit=edit)
         self.scene.model.opt.timestep = p.physics_timestep_s
+        self.scene.model.opt.impratio = p.friction_impratio
         self.robot = HumanoidModel.load("talos")
         self.model = self.scene.model
         self.data = mujoco.MjData(self.model)
         self._keyframe = keyframe
         self._robot_qpos, self._scene_qpos = self.robot.qpos_map_to(self.scene)
         self.wrench_estimator = WristWrenchEstimator(self.scene)
+        self.sole_estimator = SoleWrenchEstimator(self.scene)
         self.grasp = TableGrasp(self.scene)
         self.partner = PartnerHands(self.scene, p.partner)
         key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
@@ -116,6 +131,7 @@ class HumanoidHost:
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
         self.last_wrench: HandsWrench | None = None
+        self.last_sole_wrenches: dict[str, SoleWrench] = {}
         self._tool_velocity: dict[str, np.ndarray] = {}
         self._ctrl_previous = np.zeros(self.model.nu)
         self._sensordata_sum = np.zeros(self.model.nsensordata)
@@ -150,6 +166,7 @@ class HumanoidHost:
         self._ctrl_previous = data.ctrl.copy()
         self._tool_velocity = self._tool_velocities()
         self.last_wrench = self.wrench_estimator.estimate(data)
+        self.last_sole_wrenches = self.sole_estimator.estimate(data)
         self._warnings_seen = {}
 
     def _move_robot_on_floor(self, hands_middle_world: tuple[float, float, float]) -> None:
@@ -187,11 +204,22 @@ class HumanoidHost:
 
     # --- targets -------------------------------------------------------------------------
 
-    def set_hands_middle_target(self, pose_x_world: np.ndarray) -> None:
-        """X target ``(x, y, z, yaw)`` [m, m, m, rad]: the admittance controller's output."""
+    def set_hands_middle_target(
+        self, pose_x_world: np.ndarray, offset_world: np.ndarray | None = None
+    ) -> None:
+        """X target ``(x, y, z, yaw)`` [m, m, m, rad]: the admittance controller's output.
+
+        Args:
+            pose_x_world: X.
+            offset_world: Optional 4x4 world transform applied to X's frame before the hands
+                targets are taken from it (the IK's frame moved under the hands, blended
+                out: ``ReanchorBlend``); :attr:`hands_middle_target` stays X.
+        """
         pose = np.asarray(pose_x_world, dtype=float)
         self.hands_middle_target = pose.copy()
         frame = transform(pose[:3], float(pose[3]))
+        if offset_world is not None:
+            frame = np.asarray(offset_world, dtype=float) @ frame
         self.targets = WholeBodyTargets(
             transform_left_hand_world=frame @ self._transform_hand_x["left"],
             transform_right_hand_world=frame @ self._transform_hand_x["right"],
@@ -293,7 +321,9 @@ class HumanoidHost:
         self._ctrl_previous = np.array(target, dtype=float)
         t2 = time.perf_counter()
         # the wrist readings averaged over the tick (anti-aliasing before the 200 Hz sampling)
-        self.last_wrench = self.sense(sums / n if average else None)
+        readings = sums / n if average else None
+        self.last_wrench = self.sense(readings)
+        self.last_sole_wrenches = self.sole_estimator.estimate(data, readings)
         t3 = time.perf_counter()
         self.timings_s["ik"] += t1 - t0
         self.timings_s["partner"] += partner_s

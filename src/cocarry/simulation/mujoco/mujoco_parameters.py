@@ -100,6 +100,24 @@ class HumanoidHostParameters(Parameters):
         le=50.0,
     )
 
+    foot_contact_time_constant_s: float = param(
+        0.005,
+        "s",
+        "Time constant of the feet-floor contact (MuJoCo solref, critically damped). "
+        "MuJoCo's default 0.02 s is a soft mat: the loaded foot sank 3 mm and rolled 0.7 deg "
+        "on its edge in single support, the body leant a degree towards the swing foot and "
+        "that foot landed 30-80 ms early (measured)",
+        gt=0.0,
+        le=0.05,
+    )
+    friction_impratio: float = param(
+        10.0,
+        "-",
+        "MuJoCo's friction-to-normal impedance ratio (opt.impratio); the default 1 lets a "
+        "loaded foot creep: the stance foot turned about 1 deg per step (measured)",
+        ge=1.0,
+        le=100.0,
+    )
     interpolate_joint_targets: bool = param(
         True,
         "-",
@@ -120,6 +138,13 @@ class HumanoidHostParameters(Parameters):
     )
 
     def validate(self) -> None:
+        if self.foot_contact_time_constant_s < 2.0 * self.physics_timestep_s:
+            raise InvalidParameter(
+                "foot_contact_time_constant_s",
+                self.foot_contact_time_constant_s,
+                f">= 2 x physics_timestep_s = {2.0 * self.physics_timestep_s} (MuJoCo's "
+                "stability limit for soft contacts)",
+            )
         ratio = self.control_period_s / self.physics_timestep_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise InvalidParameter(
@@ -153,6 +178,15 @@ class BalanceParameters(Parameters):
         ge=0.0,
         le=5.0,
     )
+    dcm_filter_cutoff_hz: float | None = param(
+        10.0,
+        "Hz",
+        "First-order low-pass on the DCM feedback's CoM offset; None: unfiltered (the "
+        "feedback then closed a loop at the control rate through the measured CoM velocity: "
+        "joint targets and wrist force alternated tick to tick, measured)",
+        gt=0.0,
+        le=100.0,
+    )
     load_compensation: bool = param(
         False,
         "-",
@@ -164,6 +198,26 @@ class BalanceParameters(Parameters):
     )
     max_com_offset_m: float = param(
         0.06, "m", "Bound of the total horizontal CoM correction", gt=0.0, le=0.2
+    )
+
+
+@dataclass(frozen=True)
+class FootForceControlParameters(Parameters):
+    """Foot force difference control (``FootForceDifferenceControl``): the feet's heights."""
+
+    enabled: bool = param(True, "-", "Add the height difference to the planned feet")
+    gain_m_per_n_s: float = param(
+        1e-4,
+        "m/(N.s)",
+        "Rate of the feet's height difference per newton of load-difference error",
+        ge=0.0,
+        le=1e-2,
+    )
+    time_constant_s: float = param(
+        0.5, "s", "Leak bringing the height difference back to zero", gt=0.0, le=100.0
+    )
+    max_height_difference_m: float = param(
+        0.03, "m", "Bound of the feet's height difference", gt=0.0, le=0.1
     )
 
 
@@ -182,6 +236,8 @@ def talos_walking_parameters() -> WalkingParameters:
         step_lateral_min_m=0.16,
         max_forward_velocity_m_s=0.5,
         max_backward_velocity_m_s=0.3,
+        zmp_margin_y_m=0.045,
+        zmp_centring_weight=1e-2,
     )
 
 
@@ -206,6 +262,9 @@ class MujocoSimulatorParameters(Parameters):
         "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
+    foot_force: FootForceControlParameters = param(
+        FootForceControlParameters(), "-", "Foot force difference control (compliant landings)"
+    )
     regulator_feedforward: str = param(
         "desired",
         "-",
@@ -237,6 +296,21 @@ class MujocoSimulatorParameters(Parameters):
         "rigid drift of the whole robot, as the IK's frame is moved); off, the CoM kept as "
         "planned ended outside the re-anchored support at a stop or in a turn and the MPC "
         "became infeasible (stop_and_go fell at 11.6 s, walk_turn at 18.3 s, measured)",
+    )
+    stand_at_rest: bool = param(
+        True,
+        "-",
+        "Send the generator a zero reference and clear the regulator's lateral integral when "
+        "the planned motion is at rest and the body inside the regulator's dead-zones "
+        "(RestGate); off, the integral alone kept the robot stepping in place for ever",
+    )
+    hands_reanchor_blend_s: float | None = param(
+        0.2,
+        "s",
+        "Time constant over which a touchdown's re-anchoring of the IK's frame is blended out "
+        "of the hands' target (ReanchorBlend); None: at once (the IK then jerked the arms and "
+        "torso by up to 0.2 rad in one tick at touchdowns, measured)",
+        gt=0.0,
     )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0

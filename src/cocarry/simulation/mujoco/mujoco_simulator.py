@@ -27,11 +27,17 @@ from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
+from cocarry.simulation.mujoco.foot_force_control import (
+    FootForceDifferenceControl,
+    planned_left_share,
+)
 from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, transform
 from cocarry.simulation.mujoco.mujoco_parameters import (
     MujocoSimulatorParameters,
     TableParameters,
 )
+from cocarry.simulation.mujoco.reanchor_blend import ReanchorBlend
+from cocarry.simulation.mujoco.rest_gate import RestGate
 from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_editor
 from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.simulation.simulation_host import SimulationHost
@@ -163,8 +169,15 @@ class MujocoSimulator(SimulationHost):
             dataclasses.replace(p.regulator, hands_offset_m=float(hands_offset))
         )
         self.walking_state: WalkingState = self.walking.state()
+        self.rest_gate = RestGate(walking.standing_threshold) if p.stand_at_rest else None
         robot_mass = float(np.sum(host.robot.model.body_mass))
         self.stabilizer = ComStabilizer(p.balance, robot_mass, self._com_height_m, self.period_s)
+        self.foot_force = FootForceDifferenceControl(p.foot_force, self.period_s)
+        self.hands_blend = (
+            ReanchorBlend(p.hands_reanchor_blend_s, self.period_s)
+            if p.hands_reanchor_blend_s is not None
+            else None
+        )
         self._pelvis = host.scene.body_id("base_link")
         self._table = host.scene.body_id("table")
 
@@ -227,6 +240,8 @@ class MujocoSimulator(SimulationHost):
             self.walking_state,
             feedforward,
         )
+        if self.rest_gate is not None:
+            reference = self.rest_gate.apply(self.regulator, reference, feedforward)
         measured_feet = {
             side: self._fed_back_foot(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
         }
@@ -261,7 +276,15 @@ class MujocoSimulator(SimulationHost):
             feedback=state.is_walking,
         )
         host.set_com_target(np.array([com_xy[0], com_xy[1], self._com_height_m]))
-        left, right = state.left_foot_pose, state.right_foot_pose
+        left, right = state.left_foot_pose.copy(), state.right_foot_pose.copy()
+        if self.parameters.foot_force.enabled and host.last_sole_wrenches:
+            soles = host.last_sole_wrenches
+            share = planned_left_share(state.support_phase, state.zmp, left, right)
+            dz_left, dz_right = self.foot_force.step(
+                share, soles["left"].normal_n, soles["right"].normal_n
+            )
+            left[2] += dz_left
+            right[2] += dz_right
         host.set_sole_targets(
             transform(left[:3], float(left[3])), transform(right[:3], float(right[3]))
         )
@@ -293,9 +316,10 @@ class MujocoSimulator(SimulationHost):
         ik = self.host.ik.sole_pose_planar(side.value)
         mx, my, myaw = measured_feet[side]
         turn = (myaw - ik[2] + math.pi) % (2 * math.pi) - math.pi
-        self.host.ik.move_reference_on_floor(
-            np.array([mx - ik[0], my - ik[1]]), turn, np.array(ik[:2])
-        )
+        translation = np.array([mx - ik[0], my - ik[1]])
+        self.host.ik.move_reference_on_floor(translation, turn, np.array(ik[:2]))
+        if self.hands_blend is not None:
+            self.hands_blend.add_move(translation, turn, np.array(ik[:2]))
 
     def step(self) -> None:
         """Advance one control tick and record it."""
@@ -314,9 +338,13 @@ class MujocoSimulator(SimulationHost):
         if self.leader_device is not None:
             self.joystick = self.leader_device.read(t, self.observation())
         out = self.controller.step(t, force, self.joystick)
-        host.set_hands_middle_target(out.position)
         lap("controller")
         self._walk(out.position, out.desired.velocity)
+        # after the walking step: a re-anchoring of the IK's frame at this tick's touchdown is
+        # blended out of the hands' target from this very solve on
+        host.set_hands_middle_target(
+            out.position, self.hands_blend.step() if self.hands_blend is not None else None
+        )
         lap("walking")
         grasp = self.grasp_state()
         if self.partner is not None:

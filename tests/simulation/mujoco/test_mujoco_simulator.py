@@ -152,55 +152,33 @@ def test_render_a_few_frames(tmp_path) -> None:
     assert rendered.video_path.stat().st_size > 0
 
 
-# slow: about 5 s (straight_walk), 12 s (two_doors), 5 s (side_step), 3 s (turn_in_place)
-_GAP_TOO_LARGE = pytest.mark.xfail(
-    strict=True,
-    reason="known issue 4 gap: no fall any more, but the hands lag X by 0.118 m at the end of "
-    "the first turn (spurious cues in the stop that follows)",
-)
-
-
+# slow: about 7 s each (two_doors 12 s) of wall time
 @pytest.mark.parametrize(
     "name",
-    [
-        "straight_walk",
-        "two_doors",
-        "side_step",
-        pytest.param("turn_in_place", marks=_GAP_TOO_LARGE),
-    ],
+    ["straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn"],
 )
 def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
-    # the whole scenario: the table ends in the goal, no fall, no drop, no collision
+    # the whole scenario, to the end of the partner's script (the final stop included): the
+    # table ends in the goal, no fall, no drop, no collision, no failed MPC solve
     sim = MujocoSimulator(load_scenario(name))
     sim.run()
     frame = sim.frame()
     assert sim.failure is None
     assert sim.collisions == 0
     assert sim.goal_time_s is not None
+    # the run went on after the goal, to the end of the script (the final stop)
+    assert sim.done
+    assert frame["t"].iloc[-1] > sim.goal_time_s
+    assert sim.walking.failures == 0
     assert warning_counts(sim.host.data) == {}
     # the hands follow X: the body keeps up with the partner
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     assert gap.max() < 0.1
-
-
-# slow: about 4 s (stop_and_go) and 6 s (walk_turn) of wall time
-@pytest.mark.parametrize(
-    "name",
-    [
-        "stop_and_go",
-        "walk_turn",
-    ],
-)
-def test_scenario_completes_without_falling_on_the_humanoid(name: str) -> None:
-    # they fell (MPC infeasible at a touchdown) before the planned CoM moved with the feet's
-    # correction; the hands' gap to X (0.100 m, 0.116 m) is not yet within the 0.1 m above
-    sim = MujocoSimulator(load_scenario(name))
-    sim.run()
-    assert sim.failure is None
-    assert sim.collisions == 0
-    assert sim.goal_time_s is not None
-    assert sim.walking.failures == 0
-    assert warning_counts(sim.host.data) == {}
+    if name == "straight_walk":
+        # the rest gate: once the partner has stopped and the body is with the hands, the
+        # regulator's integral no longer keeps the robot stepping in place
+        assert sim.walking_state.timing_phase == "standing"
+        assert sim.rest_gate is not None and sim.rest_gate.closed_ticks > 100
 
 
 def test_invalid_regulator_feedforward_source_raises() -> None:

@@ -3,13 +3,20 @@
 Folder map: ``humanoid_model`` loads ``models/`` by name; ``wrist_wrench`` is the sensing of
 the F of the admittance law (3); ``table_grasp`` the firm grasp; ``partner_hands`` the human
 partner's impedance; ``whole_body_ik`` the task-priority IK; ``humanoid_host`` the 1 kHz / 200 Hz
-loop that wires them; ``com_stabilizer`` the CoM target corrections; ``scene_decor`` the
-scenario's walls and the partner's body; ``mujoco_simulator`` a scenario run (the ``"mujoco"``
-backend, registered by ``mujoco_backend``); ``run_renderer`` the offscreen MP4 and poster.
+loop that wires them; ``com_stabilizer`` the CoM target corrections; ``sole_wrench`` the
+ankle force-torque sensing; ``foot_force_control`` the feet's height difference;
+``reanchor_blend`` the touchdown re-anchoring blended out of the hands' target; ``rest_gate``
+the zero reference at rest; ``scene_decor`` the scenario's walls and the partner's body;
+``mujoco_simulator`` a scenario run (the ``"mujoco"`` backend, registered by
+``mujoco_backend``); ``run_renderer`` the offscreen MP4 and poster.
 """
 
 from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
 from cocarry.simulation.mujoco.errors import GraspError, MujocoModelError
+from cocarry.simulation.mujoco.foot_force_control import (
+    FootForceDifferenceControl,
+    planned_left_share,
+)
 from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, table_editor, transform
 from cocarry.simulation.mujoco.humanoid_model import (
     MODEL_FILES,
@@ -20,6 +27,7 @@ from cocarry.simulation.mujoco.humanoid_model import (
 )
 from cocarry.simulation.mujoco.mujoco_parameters import (
     BalanceParameters,
+    FootForceControlParameters,
     HumanoidHostParameters,
     MujocoSimulatorParameters,
     PartnerImpedanceParameters,
@@ -29,6 +37,9 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
 )
 from cocarry.simulation.mujoco.mujoco_simulator import LOOP_COMPONENTS, MujocoSimulator
 from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.reanchor_blend import ReanchorBlend
+from cocarry.simulation.mujoco.rest_gate import RestGate
+from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
 from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
@@ -38,6 +49,8 @@ __all__ = [
     "MODEL_FILES",
     "BalanceParameters",
     "ComStabilizer",
+    "FootForceControlParameters",
+    "FootForceDifferenceControl",
     "GraspError",
     "HandsWrench",
     "HumanoidHost",
@@ -48,6 +61,10 @@ __all__ = [
     "MujocoSimulatorParameters",
     "PartnerHands",
     "PartnerImpedanceParameters",
+    "ReanchorBlend",
+    "RestGate",
+    "SoleWrench",
+    "SoleWrenchEstimator",
     "TableGrasp",
     "TableParameters",
     "WholeBodyIk",
@@ -56,6 +73,7 @@ __all__ = [
     "WristWrenchEstimator",
     "model_path",
     "models_dir",
+    "planned_left_share",
     "table_editor",
     "talos_walking_parameters",
     "transform",

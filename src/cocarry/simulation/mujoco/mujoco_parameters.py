@@ -70,7 +70,15 @@ class WholeBodyIkParameters(Parameters):
         "Pelvis orientation task cost (roll and pitch of the posture, yaw of the feet); 0: off",
         ge=0.0,
     )
-    damping: float = param(1e-3, "-", "Levenberg-Marquardt damping of the IK QP", ge=0.0)
+    damping: float = param(
+        0.2,
+        "-",
+        "Levenberg-Marquardt damping of the IK QP; with 1e-3 a leg stretched near its knee "
+        "singularity (wide double support in a turn) made the solution cycle with period 5 "
+        "even for fixed targets (the knee from 0.8 to 0.005 rad and back), the foot hammered "
+        "the floor and the robot fell (measured)",
+        ge=0.0,
+    )
     solver: str = param(
         "daqp", "-", "QP solver used by mink", choices=("daqp", "quadprog", "osqp", "proxqp")
     )

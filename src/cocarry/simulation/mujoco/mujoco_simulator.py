@@ -280,9 +280,9 @@ class MujocoSimulator(SimulationHost):
         if self.parameters.foot_force.enabled and host.last_sole_wrenches:
             soles = host.last_sole_wrenches
             share = planned_left_share(state.support_phase, state.zmp, left, right)
-            dz_left, dz_right = self.foot_force.step(
-                share, soles["left"].normal_n, soles["right"].normal_n
-            )
+            # a foot off the floor reads its own inertia (+-20 N in swing): no load
+            loads = [soles[s].normal_n if soles[s].in_contact else 0.0 for s in ("left", "right")]
+            dz_left, dz_right = self.foot_force.step(share, loads[0], loads[1])
             left[2] += dz_left
             right[2] += dz_right
         host.set_sole_targets(

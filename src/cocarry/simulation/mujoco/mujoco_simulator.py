@@ -36,9 +36,10 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
     MujocoSimulatorParameters,
     TableParameters,
 )
+from cocarry.simulation.mujoco.partner_figure import PartnerFigure
 from cocarry.simulation.mujoco.reanchor_blend import ReanchorBlend
 from cocarry.simulation.mujoco.rest_gate import RestGate
-from cocarry.simulation.mujoco.scene_decor import PARTNER_BODY, scenario_scene_editor
+from cocarry.simulation.mujoco.scene_decor import scenario_scene_editor
 from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.simulation.simulation_host import SimulationHost
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
@@ -115,17 +116,23 @@ class MujocoSimulator(SimulationHost):
             ),
         )
         x0, y0, yaw0 = scenario.robot.initial_pose
+        # The partner's visual body: example-robot-data's human, walking with its hands.
+        self.figure = PartnerFigure() if scenario.has_partner else None
         self.host = HumanoidHost(
             host_parameters,
             hands_middle_start_world=(x0, y0, yaw0),
-            scene_edit=scenario_scene_editor(scenario.walls, partner_body=scenario.has_partner),
+            scene_edit=scenario_scene_editor(
+                scenario.walls, partner_body=scenario.has_partner, partner_figure=self.figure
+            ),
         )
         host = self.host
-        self._partner_body = (
-            int(host.model.body_mocapid[host.scene.body_id(PARTNER_BODY)])
-            if scenario.has_partner
-            else None
-        )
+        self._partner_hand_geoms: tuple[int, int] | None = None
+        if self.figure is not None:
+            self.figure.bind(host.model)
+            self._partner_hand_geoms = (
+                host.model.geom("partner_hand_left").id,
+                host.model.geom("partner_hand_right").id,
+            )
         x_start = host.hands_middle_target
         carry_height = float(x_start[2])
         self.carry_scenario = dataclasses.replace(
@@ -371,9 +378,12 @@ class MujocoSimulator(SimulationHost):
         center = data.xpos[self._table][:2].copy()
         robot_body = data.xpos[self._pelvis][:2].copy()
         human_body = grasp.pose[:2] + self.scenario.human.footprint_offset_m * u
-        if self._partner_body is not None:
-            data.mocap_pos[self._partner_body] = [*human_body, 0.0]
-            data.mocap_quat[self._partner_body] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        if self.figure is not None and self._partner_hand_geoms is not None:
+            # Visual only; it faces the robot (yaw + pi) and shows up at the next physics step.
+            left, right = self._partner_hand_geoms
+            self.figure.pose(
+                data, human_body, yaw + math.pi, data.geom_xpos[left], data.geom_xpos[right], t
+            )
         partner_body = human_body if self.partner is not None else None
         contacts = self.monitor.check(t, center, yaw, robot_body, partner_body)
         self._check_failure(t)

@@ -49,7 +49,7 @@ def test_gap_closed():
 
 
 def _recorder(rows=20):
-    rec = RunRecorder(4)
+    rec = RunRecorder()
     for k in range(rows):
         values = np.zeros(len(BASE_NUMERIC_NAMES))  # a host without legs
         values[0] = k * 0.005

@@ -27,19 +27,15 @@ class RunRecorder:
     ``extend`` per row, and one view as a numpy array when the frame is built.
 
     Args:
-        capacity: Expected number of rows (a hint; the buffers grow as needed).
         numeric: Names of the numeric columns, in the order rows give them.
         text: Names of the text columns.
     """
 
     def __init__(
         self,
-        capacity: int,
         numeric: Sequence[str] = NUMERIC_NAMES,
         text: Sequence[str] = TEXT_NAMES,
     ) -> None:
-        if capacity < 0:
-            raise ValueError(f"capacity must be >= 0, got {capacity!r}")
         self.numeric = tuple(numeric)
         self.text = tuple(text)
         self._width = len(self.numeric)

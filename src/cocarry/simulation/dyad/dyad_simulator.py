@@ -98,8 +98,7 @@ class DyadSimulator(SimulationHost):
             )
             self.regulator = BodyFollowsHandsRegulator(scenario.walking.regulator)
             self.walking_state = self.walker.state()
-        steps = math.ceil(scenario.duration_s / self.period_s) + 1
-        self.recorder = RunRecorder(steps)
+        self.recorder = RunRecorder()
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
         self.step_index = 0

@@ -188,8 +188,7 @@ class MujocoSimulator(SimulationHost):
         self._pelvis = host.scene.body_id("base_link")
         self._table = host.scene.body_id("table")
 
-        steps = math.ceil(scenario.duration_s / self.period_s) + 1
-        self.recorder = RunRecorder(steps)
+        self.recorder = RunRecorder()
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
         self.step_index = 0

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -129,3 +130,43 @@ def test_feedforward_uses_the_given_hands_velocity_with_saturation() -> None:
     assert off.step(hands, state, hands_velocity_world=(0.3, 0.0, 0.0)) == (0.0, 0.0, 0.0)
     with pytest.raises(InvalidParameter):
         reg.step(hands, state, hands_velocity_world=(math.nan, 0.0, 0.0))
+
+
+def test_at_rest_the_output_is_zero_and_the_integral_cleared_while_stepping() -> None:
+    # After a walk the generator is still stepping and the integral holds a few mm/s: with
+    # the hands still and the body inside every dead-zone, the integral must not walk alone.
+    gen = WalkingPatternGenerator()
+    state = gen.step((0.0, 0.0, 0.0))
+    reg = BodyFollowsHandsRegulator(REG)
+    reg.lateral_integral_m_s = 0.01
+    hands = (REG.hands_offset_m + 0.01, 0.0, 0.0)  # 1 cm: inside the frontal dead-zone
+    walking = dataclasses.replace(state, timing_phase="swing")
+    assert reg.step(hands, walking, hands_velocity_world=(0.0, 0.0, 0.0)) == (0.0, 0.0, 0.0)
+    assert reg.lateral_integral_m_s == 0.0
+    assert reg.rest_ticks == 1
+
+
+def test_a_moving_hand_or_an_error_beyond_a_dead_zone_is_not_rest() -> None:
+    gen = WalkingPatternGenerator()
+    walking = dataclasses.replace(gen.step((0.0, 0.0, 0.0)), timing_phase="swing")
+    reg = BodyFollowsHandsRegulator(REG)
+    reg.lateral_integral_m_s = 0.01
+    moving = reg.step((REG.hands_offset_m, 0.0, 0.0), walking, hands_velocity_world=(0.1, 0, 0))
+    assert moving == pytest.approx((0.1, 0.01, 0.0))
+    far = reg.step((REG.hands_offset_m + 0.1, 0.0, 0.0), walking, (0.0, 0.0, 0.0))
+    assert far[0] == pytest.approx(REG.gain_x * (0.1 - REG.dead_zone_x_m))
+    assert far[1] == pytest.approx(0.01)
+    assert reg.rest_ticks == 0
+
+
+def test_after_a_walk_the_legs_stand_again() -> None:
+    # Hands walk 1 m forward at 0.2 m/s, then stay: the generator ends standing.
+    gen = WalkingPatternGenerator()
+    reg = BodyFollowsHandsRegulator(REG)
+    state = gen.step((0.0, 0.0, 0.0))
+    dt = gen.control_period_s
+    for i in range(round(15.0 / dt)):
+        hands = (REG.hands_offset_m + min(0.2 * i * dt, 1.0), 0.04, 0.0)
+        state = gen.step(reg.step(hands, state))
+    assert state.timing_phase == "standing"
+    assert reg.rest_ticks > 100

@@ -36,6 +36,11 @@ class BodyFollowsHandsRegulator:
     per cycle, so the sway averages out. The integral only runs while walking and is reset when
     the robot stands with every error inside its dead-zone.
 
+    At rest (the proportional and feed-forward output below ``params.rest_velocity`` on every
+    axis) the output is zero and the integral cleared: the generator stands only once every
+    reference is below its standing threshold, so the integral alone would otherwise keep the
+    robot stepping in place after any walk.
+
     Feed-forward (``params.feedforward``, on by default; not in the paper): the velocity of the
     desired CoM pose, in the robot frame and saturated, is added to the proportional output, so
     that following hands at a constant velocity needs no error. The hands' velocity is passed
@@ -56,12 +61,17 @@ class BodyFollowsHandsRegulator:
         self.feedforward_local = (0.0, 0.0, 0.0)
         self._last_hands: tuple[float, float, float] | None = None
         self._hands_velocity = (0.0, 0.0, 0.0)
+        #: Ticks at which there was nothing to follow (zero output).
+        self.rest_ticks = 0
 
-    def reset(self) -> None:
-        """Clear the integral term and the hands' velocity estimate."""
+    def _clear_integral(self) -> None:
         self.lateral_integral_m_s = 0.0
         self._cycle_sum = 0.0
         self._cycle_time = 0.0
+
+    def reset(self) -> None:
+        """Clear the integral term and the hands' velocity estimate."""
+        self._clear_integral()
         self._last_time = None
         self._last_hands = None
         self._hands_velocity = (0.0, 0.0, 0.0)
@@ -110,10 +120,10 @@ class BodyFollowsHandsRegulator:
         vy = p.gain_y * _dead_zone(ey, p.dead_zone_y_m)
         wz = p.gain_yaw * _dead_zone(eyaw, p.dead_zone_yaw_rad)
         inside_dead_zones = vx == 0.0 and vy == 0.0 and wz == 0.0
+        hvx, hvy, hwz = hands_velocity
         if p.feedforward:
             # Velocity of the desired CoM, c_d = hands - offset (cos, sin)(yaw):
             # c_d' = v_hands - offset * yaw' (-sin, cos)(yaw), in the robot frame, saturated.
-            hvx, hvy, hwz = hands_velocity
             dvx = hvx + p.hands_offset_m * hwz * math.sin(hyaw)
             dvy = hvy - p.hands_offset_m * hwz * math.cos(hyaw)
             limit, yaw_limit = p.max_feedforward_velocity_m_s, p.max_feedforward_yaw_rate_rad_s
@@ -124,6 +134,13 @@ class BodyFollowsHandsRegulator:
             )
             self.feedforward_local = ff
             vx, vy, wz = vx + ff[0], vy + ff[1], wz + ff[2]
+        if max(abs(vx), abs(vy), abs(wz)) < p.rest_velocity:
+            # At rest: nothing to follow but the integral, which must not walk alone (the
+            # generator stands only once every reference is below its standing threshold, so
+            # an integral of a few mm/s kept the robot stepping in place for ever).
+            self._clear_integral()
+            self.rest_ticks += 1
+            return (0.0, 0.0, 0.0)
         if walking_state.is_walking:
             self._cycle_sum += ey * dt
             self._cycle_time += dt
@@ -134,9 +151,7 @@ class BodyFollowsHandsRegulator:
                 self._cycle_sum = 0.0
                 self._cycle_time = 0.0
         elif inside_dead_zones:
-            self.lateral_integral_m_s = 0.0
-            self._cycle_sum = 0.0
-            self._cycle_time = 0.0
+            self._clear_integral()
         return (vx, vy + self.lateral_integral_m_s, wz)
 
     def _hands_velocity_world(

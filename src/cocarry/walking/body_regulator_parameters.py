@@ -29,6 +29,13 @@ class BodyFollowsHandsParameters(Parameters):
     lateral_integral_limit_m_s: float = param(
         0.05, "m/s", "bound of the lateral integral term (anti wind-up)", ge=0
     )
+    rest_velocity: float = param(
+        1e-3,
+        "m/s, rad/s",
+        "proportional plus feed-forward output below which, on every axis, there is nothing "
+        "to follow: zero output, integral cleared (the walking generator's standing threshold)",
+        gt=0,
+    )
     feedforward: bool = param(
         True,
         "-",

@@ -175,10 +175,10 @@ def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     assert gap.max() < 0.1
     if name == "straight_walk":
-        # the rest gate: once the partner has stopped and the body is with the hands, the
-        # regulator's integral no longer keeps the robot stepping in place
+        # at rest (the partner stopped, the body with the hands) the regulator's integral no
+        # longer keeps the robot stepping in place
         assert sim.walking_state.timing_phase == "standing"
-        assert sim.rest_gate is not None and sim.rest_gate.closed_ticks > 100
+        assert sim.regulator.rest_ticks > 100
 
 
 def test_invalid_regulator_feedforward_source_raises() -> None:

@@ -5,8 +5,8 @@ the F of the admittance law (3); ``table_grasp`` the firm grasp; ``partner_hands
 partner's impedance; ``whole_body_ik`` the task-priority IK; ``humanoid_host`` the 1 kHz / 200 Hz
 loop that wires them; ``com_stabilizer`` the CoM target corrections; ``sole_wrench`` the
 ankle force-torque sensing; ``foot_force_control`` the feet's height difference;
-``reanchor_blend`` the touchdown re-anchoring blended out of the hands' target; ``rest_gate``
-the zero reference at rest; ``scene_decor`` the scenario's walls and the partner's body;
+``reanchor_blend`` the touchdown re-anchoring blended out of the hands' target;
+``scene_decor`` the scenario's walls and the partner's body;
 ``mujoco_simulator`` a scenario run (the ``"mujoco"`` backend, registered by
 ``mujoco_backend``); ``run_renderer`` the offscreen MP4 and poster.
 """
@@ -38,7 +38,6 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
 from cocarry.simulation.mujoco.mujoco_simulator import LOOP_COMPONENTS, MujocoSimulator
 from cocarry.simulation.mujoco.partner_hands import PartnerHands
 from cocarry.simulation.mujoco.reanchor_blend import ReanchorBlend
-from cocarry.simulation.mujoco.rest_gate import RestGate
 from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
@@ -62,7 +61,6 @@ __all__ = [
     "PartnerHands",
     "PartnerImpedanceParameters",
     "ReanchorBlend",
-    "RestGate",
     "SoleWrench",
     "SoleWrenchEstimator",
     "TableGrasp",

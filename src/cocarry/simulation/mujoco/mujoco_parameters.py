@@ -305,13 +305,6 @@ class MujocoSimulatorParameters(Parameters):
         "planned ended outside the re-anchored support at a stop or in a turn and the MPC "
         "became infeasible (stop_and_go fell at 11.6 s, walk_turn at 18.3 s, measured)",
     )
-    stand_at_rest: bool = param(
-        True,
-        "-",
-        "Send the generator a zero reference and clear the regulator's lateral integral when "
-        "the planned motion is at rest and the body inside the regulator's dead-zones "
-        "(RestGate); off, the integral alone kept the robot stepping in place for ever",
-    )
     hands_reanchor_blend_s: float | None = param(
         0.2,
         "s",

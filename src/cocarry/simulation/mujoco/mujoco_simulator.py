@@ -38,7 +38,6 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
 )
 from cocarry.simulation.mujoco.partner_figure import PartnerFigure
 from cocarry.simulation.mujoco.reanchor_blend import ReanchorBlend
-from cocarry.simulation.mujoco.rest_gate import RestGate
 from cocarry.simulation.mujoco.scene_decor import scenario_scene_editor
 from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.simulation.simulation_host import SimulationHost
@@ -176,7 +175,6 @@ class MujocoSimulator(SimulationHost):
             dataclasses.replace(p.regulator, hands_offset_m=float(hands_offset))
         )
         self.walking_state: WalkingState = self.walking.state()
-        self.rest_gate = RestGate(walking.standing_threshold) if p.stand_at_rest else None
         robot_mass = float(np.sum(host.robot.model.body_mass))
         self.stabilizer = ComStabilizer(p.balance, robot_mass, self._com_height_m, self.period_s)
         self.foot_force = FootForceDifferenceControl(p.foot_force, self.period_s)
@@ -246,8 +244,6 @@ class MujocoSimulator(SimulationHost):
             self.walking_state,
             feedforward,
         )
-        if self.rest_gate is not None:
-            reference = self.rest_gate.apply(self.regulator, reference, feedforward)
         measured_feet = {
             side: self._fed_back_foot(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
         }

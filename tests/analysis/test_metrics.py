@@ -7,7 +7,7 @@ import pytest
 from cocarry.analysis import RunRecorder, gap_closed, load_log, save_log, summarize
 from cocarry.analysis.log_schema import BASE_NUMERIC_NAMES, NUMERIC_NAMES, TEXT_NAMES
 from cocarry.analysis.metrics import collision_events, interaction_force, recognition_metrics
-from cocarry.errors import LogFormatError
+from cocarry.errors import InvalidParameter, LogFormatError
 
 
 def test_interaction_force_is_the_opposed_part():
@@ -93,3 +93,12 @@ def test_the_log_format_doc_lists_every_column():
     doc = (Path(__file__).parents[2] / "docs" / "log_format.md").read_text()
     missing = [c.name for c in ALL_COLUMNS if f"`{c.name}`" not in doc]
     assert not missing, f"docs/log_format.md is stale (run `cocarry schema`): {missing}"
+
+
+def test_a_row_longer_than_the_log_is_refused():
+    rec = RunRecorder(numeric=("a", "b"), text=("c",))
+    rec.append([1.0], ("x",))  # a short row: the rest is NaN
+    with pytest.raises(InvalidParameter, match="log row"):
+        rec.append([1.0, 2.0, 3.0], ("x",))
+    numbers, texts = rec.row(0)
+    assert numbers[0] == 1.0 and np.isnan(numbers[1]) and texts == ("x",)

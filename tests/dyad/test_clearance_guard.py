@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from cocarry.errors import InvalidParameter
 from cocarry.simulation.world import BoxSet
 from cocarry.simulation.world.clearance_guard import ClearanceGuard
 
@@ -47,5 +48,5 @@ def test_a_random_walk_is_never_reported_clear_while_touching_a_wall(seed):
 
 
 def test_negative_radius_is_refused():
-    with pytest.raises(ValueError, match="radius"):
+    with pytest.raises(InvalidParameter, match="radius"):
         ClearanceGuard(WALLS, -0.1)

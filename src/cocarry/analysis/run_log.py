@@ -15,7 +15,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from cocarry.analysis.log_schema import NUMERIC_NAMES, SCHEMA_VERSION, TEXT_NAMES
-from cocarry.errors import LogFormatError
+from cocarry.errors import InvalidParameter, LogFormatError
 
 _META_KEY = b"cocarry"
 
@@ -58,7 +58,9 @@ class RunRecorder:
             codes = self._encode(key)
         missing = self._width - len(values)
         if missing < 0:
-            raise ValueError(f"a row of {len(values)} numbers; the log has {self._width} columns")
+            raise InvalidParameter(
+                "log row", f"{len(values)} numbers", f"at most {self._width} (the log's columns)"
+            )
         self._values.extend(values.tolist() if isinstance(values, np.ndarray) else values)
         if missing:
             padding = self._padding.get(missing)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from cocarry.errors import InvalidParameter
 from cocarry.simulation.world.collision import BoxSet
 
 
@@ -23,7 +24,7 @@ class ClearanceGuard:
 
     def __init__(self, boxes: BoxSet, radius: float) -> None:
         if not radius >= 0.0:
-            raise ValueError(f"radius must be >= 0, got {radius!r}")
+            raise InvalidParameter("radius", radius, "a bounding radius >= 0 in [m]")
         self._boxes = boxes
         self._radius = float(radius)
         self._x = math.nan

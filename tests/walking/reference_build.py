@@ -1,4 +1,5 @@
-"""The QP assembly of the walking MPC as it was before the build was optimised (commit 5dbb1e5).
+"""The QP assembly of the walking MPC as it was before the build was optimised (commit 5dbb1e5),
+with the kinematic polygon's cut corners and the soles' no-overlap bound added since.
 
 A straightforward reference: loops, fresh arrays, every block rebuilt each sample. The tests
 compare :meth:`WalkingMPC.build` against it on random states, so the optimised assembly must
@@ -13,6 +14,7 @@ import numpy as np
 
 from cocarry.walking import SupportPreview, WalkingMPC, WalkingQP
 from cocarry.walking.support_phase import FootSide
+from cocarry.walking.qp_solver import INFINITY
 from cocarry.walking.walking_mpc import FloatArray
 
 
@@ -139,7 +141,8 @@ def reference_build(
     yaws = np.concatenate([preview.polygon_yaw, preview.extra_yaw])
     half = preview.half_extent[inst]
     n_z = len(inst)
-    n_rows = 2 * n_z + 2 * n_kin + n_cap
+    per_pair = 4 if p.step_corner_cut_m > 0 else 2
+    n_rows = 2 * n_z + per_pair * n_kin + n_cap
     A = np.zeros((n_rows, n))
     lower = np.empty(n_rows)
     upper = np.empty(n_rows)
@@ -189,15 +192,29 @@ def reference_build(
             A[row + 1, 2 * N + m + pvar] -= cp
         shift_x = cp * ox + sp * oy
         shift_y = -sp * ox + cp * oy
+        relative = preview.foothold_yaw[2 + preview.variable_landings[var]] - yaw
+        half_l, half_w = p.foot_length_m / 2, p.foot_width_m / 2
+        separation = half_w + half_l * abs(np.sin(relative)) + half_w * np.cos(relative)
+        inner = max(p.step_lateral_min_m, separation)
+        sigma = landing.side.lateral_sign
         if landing.side is FootSide.LEFT:
-            y_lo, y_hi = p.step_lateral_min_m, p.step_lateral_max_m
+            y_lo, y_hi = inner, p.step_lateral_max_m
         else:
-            y_lo, y_hi = -p.step_lateral_max_m, -p.step_lateral_min_m
+            y_lo, y_hi = -p.step_lateral_max_m, -inner
         lower[row] = -p.step_backward_max_m + shift_x
         upper[row] = p.step_forward_max_m + shift_x
         lower[row + 1] = y_lo + shift_y
         upper[row + 1] = y_hi + shift_y
-        row += 2
+        if per_pair == 4:
+            cut = p.step_corner_cut_m
+            A[row + 2] = A[row] + sigma * A[row + 1]
+            A[row + 3] = -A[row] + sigma * A[row + 1]
+            lower[row + 2] = lower[row + 3] = -INFINITY
+            upper[row + 2] = p.step_forward_max_m + p.step_lateral_max_m - cut + shift_x
+            upper[row + 2] += sigma * shift_y
+            upper[row + 3] = p.step_backward_max_m + p.step_lateral_max_m - cut - shift_x
+            upper[row + 3] += sigma * shift_y
+        row += per_pair
 
     # Not in Herdt 2010: bounds on the capture point xi = c + c_d / omega at t_N, in the
     # frame of the last polygon. When the plan ends standing, xi lies near the centre of

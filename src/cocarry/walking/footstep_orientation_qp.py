@@ -21,8 +21,11 @@ class FootstepOrientationQP:
     The variables are the yaws of the free landings; each tracks the previewed body yaw at the
     middle of its support. A support foot does not rotate. The yaw between a landing and the
     support foot of its swing is bounded, and so is the mean yaw rate of the swing foot from
-    its lift-off to its landing. A frozen landing keeps its yaw; a closing step takes its
-    parent's.
+    its lift-off to its landing. The hip-yaw joint of a landed foot stays within its range
+    (jrl-walkgen's ``OrientationsPreview``: the foot's yaw relative to the trunk's, here the
+    previewed body yaw) from its landing to its next lift-off; the body yaw is linear in time
+    over the horizon, so the two ends suffice. A frozen landing keeps its yaw; a closing step
+    takes its parent's.
 
     Args:
         params: Walking parameters.
@@ -39,6 +42,7 @@ class FootstepOrientationQP:
         feet_yaw: tuple[float, float],
         reference_yaws: Sequence[float],
         frozen_yaw: float | None = None,
+        stance_body_yaws: Sequence[tuple[float, float]] | None = None,
     ) -> FloatArray:
         """Yaw of each landing in [rad].
 
@@ -47,6 +51,8 @@ class FootstepOrientationQP:
             feet_yaw: (left, right) yaw of the feet in [rad] (lift-off yaw for a foot in the air).
             reference_yaws: Desired yaw of each landing in [rad].
             frozen_yaw: Yaw of the first landing if it is frozen.
+            stance_body_yaws: Previewed body yaw [rad] at each landing and at that foot's next
+                lift-off, for the hip-yaw range (None: no hip-yaw rows).
 
         Raises:
             SolverFailure: The QP failed (it cannot be infeasible when the feet are
@@ -92,6 +98,24 @@ class FootstepOrientationQP:
                 rows.append(row)
                 lower.append(-bound - const)
                 upper.append(bound - const)
+        if stance_body_yaws is not None:
+            # The hip-yaw joint, foot yaw minus body yaw, within its range: for the left leg
+            # [-inward, outward], mirrored for the right one.
+            inward, outward = p.hip_yaw_inward_max_rad, p.hip_yaw_outward_max_rad
+            for j, landing in enumerate(landings):
+                var, _ = expr[2 + j]
+                if var < 0:
+                    continue
+                if landing.side.lateral_sign > 0:
+                    lo, hi = -inward, outward
+                else:
+                    lo, hi = -outward, inward
+                for body_yaw in stance_body_yaws[j]:
+                    row = np.zeros(n_var)
+                    row[var] = 1.0
+                    rows.append(row)
+                    lower.append(body_yaw + lo)
+                    upper.append(body_yaw + hi)
         H = np.eye(n_var)
         g = -np.asarray(refs)
         A = np.array(rows) if rows else np.zeros((0, n_var))

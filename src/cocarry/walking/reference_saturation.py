@@ -22,13 +22,23 @@ class ReferenceSaturation:
     the reference has stayed within the limits for ``release_ticks`` calls, so a reference
     riding on a limit does not log every few ticks.
 
+    The yaw rate is also rate-limited (``max_angular_acceleration_rad_s2``, the trunk's yaw
+    acceleration limit of jrl-walkgen's ``OrientationsPreview``) when ``period_s`` is given:
+    it moves towards the requested one by at most that acceleration times the period per
+    call. This is the body's dynamics, not a fault, and is not logged.
+
     Args:
         params: Walking parameters (velocity limits).
         release_ticks: Calls within the limits that end a saturation episode.
+        period_s: Time between calls [s]; None: no yaw-acceleration limit.
     """
 
-    def __init__(self, params: WalkingParameters, release_ticks: int = 100) -> None:
+    def __init__(
+        self, params: WalkingParameters, release_ticks: int = 100, period_s: float | None = None
+    ) -> None:
         self.release_ticks = release_ticks
+        self._max_dw = math.inf if period_s is None else params.max_angular_acceleration_rad_s2 * period_s
+        self._wz = 0.0
         self._within = [0, 0, 0]
         self.bounds = (
             (-params.max_backward_velocity_m_s, params.max_forward_velocity_m_s),
@@ -40,6 +50,17 @@ class ReferenceSaturation:
 
     def step(self, reference_local: tuple[float, float, float]) -> tuple[float, float, float]:
         """The reference within limits (vx [m/s], vy [m/s], wz [rad/s])."""
+        vx, vy, wz = self._saturate(reference_local)
+        # Yaw-acceleration limit: wz moves towards the request by at most max_dw per call.
+        last, step = self._wz, self._max_dw
+        if wz > last + step:
+            wz = last + step
+        elif wz < last - step:
+            wz = last - step
+        self._wz = wz
+        return (vx, vy, wz)
+
+    def _saturate(self, reference_local: tuple[float, float, float]) -> tuple[float, float, float]:
         if type(reference_local) is tuple and len(reference_local) == 3 and not any(self.saturated):
             # The usual tick: three finite numbers within the limits, nothing to log.
             vx, vy, wz = reference_local

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cocarry.walking.lipm import LinearInvertedPendulum
-from cocarry.walking.qp_solver import QPSolver, make_qp_solver
+from cocarry.walking.qp_solver import INFINITY, QPSolver, make_qp_solver
 from cocarry.walking.step_timing import TimingPhase
 from cocarry.walking.support_phase import FootSide
 from cocarry.walking.support_preview import SupportPreview
@@ -69,15 +69,17 @@ class _ConstraintMatrix:
         extra_rows: Instant of each ZMP row pair (N for the capture point), or None when the
             pairs are the N instants in order.
         n_zmp: Number of ZMP row pairs.
-        kinematic: (landing variable, parent foothold, cos and sin of the parent's yaw) per
-            free landing.
+        kinematic: (landing variable, parent foothold, cos and sin of the parent's yaw, the
+            no-overlap lateral distance for the pair's relative yaw) per free landing.
+        kinematic_rows: Rows per free landing (2 for the box, 4 with the cut corners).
     """
 
     A: FloatArray
     R: FloatArray
     extra_rows: NDArray[np.int64] | None
     n_zmp: int
-    kinematic: tuple[tuple[int, int, float, float], ...]
+    kinematic: tuple[tuple[int, int, float, float, float], ...]
+    kinematic_rows: int
 
 
 @dataclass(frozen=True)
@@ -315,6 +317,7 @@ class WalkingMPC:
             preview.kinematic_pairs,
             preview.foothold_yaw.tobytes(),
             preview.foothold_var.tobytes(),
+            tuple(preview.landings[j].side for j in preview.variable_landings),
         )
         cached = self._constraints.get(key)
         if cached is not None:
@@ -328,7 +331,8 @@ class WalkingMPC:
         yaws[N:n_z] = preview.extra_yaw
         yaws[n_z] = preview.terminal_yaw
         n_kin = len(preview.kinematic_pairs)
-        n_rows = 2 * n_z + 2 * n_kin + 2
+        per_pair = 4 if self.params.step_corner_cut_m > 0 else 2
+        n_rows = 2 * n_z + per_pair * n_kin + 2
         A = np.zeros((n_rows, n))
         # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
         # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk. R[k] rotates
@@ -343,7 +347,9 @@ class WalkingMPC:
         A[: 2 * n_z].reshape(2, n_z, n)[...] = Z[:n_z].transpose(1, 0, 2)
         A[n_rows - 2 :] = Z[n_z]
         # Herdt 2010, Sec. III (footstep constraints): each landing inside the kinematic
-        # polygon of the previous foot, in that foot's frame.
+        # polygon of the previous foot, in that foot's frame: rows u (along its x) and v
+        # (along its y), then, with cut corners, u + sigma v and -u + sigma v (sigma the
+        # landing's lateral sign).
         kinematic = []
         row = 2 * n_z
         for var, parent in preview.kinematic_pairs:
@@ -359,11 +365,21 @@ class WalkingMPC:
                 A[row, 2 * N + m + pvar] -= sp
                 A[row + 1, 2 * N + pvar] += sp
                 A[row + 1, 2 * N + m + pvar] -= cp
-            kinematic.append((var, parent, cp, sp))
-            row += 2
+            landing = preview.variable_landings[var]
+            if per_pair == 4:
+                sigma = preview.landings[landing].side.lateral_sign
+                A[row + 2] = A[row] + sigma * A[row + 1]
+                A[row + 3] = -A[row] + sigma * A[row + 1]
+            # No overlap of the two soles (not in Herdt 2010): the landing's lateral distance
+            # from its parent, along the parent's y axis, at least the reach of the two soles
+            # for their relative yaw (known: the yaws are planned first).
+            relative_yaw = float(preview.foothold_yaw[2 + landing]) - yaw
+            separation = self.params.min_separation_m(relative_yaw)
+            kinematic.append((var, parent, cp, sp, separation))
+            row += per_pair
         for array in (A, R):
             array.setflags(write=False)
-        entry = _ConstraintMatrix(A, R, pattern.rows, n_z, tuple(kinematic))
+        entry = _ConstraintMatrix(A, R, pattern.rows, n_z, tuple(kinematic), per_pair)
         if len(self._constraints) >= _CACHE_SIZE:
             self._constraints.clear()
         self._constraints[key] = entry
@@ -441,24 +457,38 @@ class WalkingMPC:
         np.subtract(-halfT, const[:, :n_z], out=lower[: 2 * n_z].reshape(2, n_z))
         np.subtract(halfT, const[:, :n_z], out=upper[: 2 * n_z].reshape(2, n_z))
 
-        # Footstep rows: the landing in the kinematic box of its previous foot (whose
-        # constant position shifts the bounds).
+        # Footstep rows: the landing in the kinematic polygon of its previous foot (whose
+        # constant position shifts the bounds); the inner bound is the wider of the
+        # polygon's and the soles' no-overlap distance.
         row = 2 * n_z
         offsets = preview.foothold_offset
         landings, variable_landings = preview.landings, preview.variable_landings
-        for var, parent, cp, sp in cm.kinematic:
+        per_pair = cm.kinematic_rows
+        forward, backward = p.step_forward_max_m, p.step_backward_max_m
+        lateral_min, lateral_max = p.step_lateral_min_m, p.step_lateral_max_m
+        cut = p.step_corner_cut_m
+        for var, parent, cp, sp, separation in cm.kinematic:
             ox, oy = float(offsets[parent, 0]), float(offsets[parent, 1])
             shift_x = cp * ox + sp * oy
             shift_y = -sp * ox + cp * oy
+            inner = max(lateral_min, separation)
             if landings[variable_landings[var]].side is FootSide.LEFT:
-                y_lo, y_hi = p.step_lateral_min_m, p.step_lateral_max_m
+                sigma = 1.0
+                y_lo, y_hi = inner, lateral_max
             else:
-                y_lo, y_hi = -p.step_lateral_max_m, -p.step_lateral_min_m
-            lower[row] = -p.step_backward_max_m + shift_x
-            upper[row] = p.step_forward_max_m + shift_x
+                sigma = -1.0
+                y_lo, y_hi = -lateral_max, -inner
+            lower[row] = -backward + shift_x
+            upper[row] = forward + shift_x
             lower[row + 1] = y_lo + shift_y
             upper[row + 1] = y_hi + shift_y
-            row += 2
+            if per_pair == 4:
+                # The cut corners: u + sigma v <= forward + lateral_max - cut and
+                # -u + sigma v <= backward + lateral_max - cut.
+                lower[row + 2] = lower[row + 3] = -INFINITY
+                upper[row + 2] = forward + lateral_max - cut + shift_x + sigma * shift_y
+                upper[row + 3] = backward + lateral_max - cut - shift_x + sigma * shift_y
+            row += per_pair
 
         # Not in Herdt 2010: bounds on the capture point xi = c + c_d / omega at t_N, in the
         # frame of the last polygon. When the plan ends standing, xi lies near the centre of

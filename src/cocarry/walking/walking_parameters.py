@@ -87,10 +87,41 @@ class WalkingParameters(Parameters):
     step_backward_max_m: float = param(0.3, "m", "longest step backward", gt=0)
     step_lateral_min_m: float = param(0.18, "m", "narrowest lateral distance between feet", gt=0)
     step_lateral_max_m: float = param(0.55, "m", "widest lateral distance between feet", gt=0)
+    step_corner_cut_m: float = param(
+        0.1,
+        "m",
+        "the box's two outer corners are cut by this along each axis (the region is a "
+        "hexagon: a long step forward or backward cannot also be a wide one)",
+        ge=0,
+    )
     # Foot orientation.
     max_relative_yaw_rad: float = param(0.45, "rad", "largest yaw between the two feet", gt=0)
     max_foot_yaw_rate_rad_s: float = param(
         1.5, "rad/s", "largest mean yaw rate of a swing foot", gt=0
+    )
+    hip_yaw_inward_max_rad: float = param(
+        0.5236,
+        "rad",
+        "hip-yaw joint range, toe in (foot yaw towards the other foot, relative to the body "
+        "yaw), the same for both legs; HRP-2: 30 deg",
+        gt=0,
+    )
+    hip_yaw_outward_max_rad: float = param(
+        0.7854,
+        "rad",
+        "hip-yaw joint range, toe out (foot yaw away from the other foot, relative to the body "
+        "yaw); HRP-2: 45 deg",
+        gt=0,
+    )
+    max_angular_acceleration_rad_s2: float = param(
+        1.0, "rad/s^2", "largest rate of change of the yaw-rate reference", gt=0
+    )
+    first_swing_foot: str = param(
+        "auto",
+        "-",
+        "the foot that swings first when walking starts; auto: the one on the side of the "
+        "motion, or of the turn",
+        choices=("auto", "left", "right"),
     )
     # Swing foot.
     swing_height_m: float = param(0.05, "m", "lift height of the swing foot", gt=0)
@@ -143,6 +174,28 @@ class WalkingParameters(Parameters):
             )
         if self.max_relative_yaw_rad >= math.pi / 2:
             raise InvalidParameter("max_relative_yaw_rad", self.max_relative_yaw_rad, "< pi/2")
+        if self.step_corner_cut_m >= min(
+            self.step_lateral_max_m - self.step_lateral_min_m,
+            self.step_forward_max_m,
+            self.step_backward_max_m,
+        ):
+            raise InvalidParameter(
+                "step_corner_cut_m",
+                self.step_corner_cut_m,
+                "smaller than the box's lateral span and its forward and backward extents",
+            )
+
+    def min_separation_m(self, relative_yaw_rad: float) -> float:
+        """Lateral distance between the centres of two feet, along one foot's y axis, that
+        keeps their soles apart when the other foot is turned by ``relative_yaw_rad``.
+
+        The sole is a rectangle of half length a and half width b; turned by theta, it
+        reaches b + a |sin theta| + b cos theta from its centre along the first foot's y
+        axis (a separating axis), and the first foot reaches b.
+        """
+        a, b = self.foot_length_m / 2, self.foot_width_m / 2
+        theta = abs(relative_yaw_rad)
+        return b + a * math.sin(theta) + b * math.cos(theta)
 
     @property
     def step_samples(self) -> int:

@@ -104,7 +104,7 @@ class WalkingPatternGenerator:
         self.timing = StepTiming(p)
         self.mpc = WalkingMPC(p, solver)
         self.orientation_qp = FootstepOrientationQP(p, self.mpc.solver)
-        self.saturation = ReferenceSaturation(p)
+        self.saturation = ReferenceSaturation(p, period_s=control_period_s)
         self.swing = SwingTrajectory(p.swing_height_m)
 
         x, y, yaw = (float(v) for v in initial_pose)
@@ -220,6 +220,10 @@ class WalkingPatternGenerator:
         return max(abs(v) for v in reference) > self.params.standing_threshold
 
     def _first_support(self, reference: tuple[float, float, float]) -> FootSide:
+        chosen = self.params.first_swing_foot
+        if chosen != "auto":
+            # The support foot is the other one.
+            return FootSide.RIGHT if chosen == "left" else FootSide.LEFT
         # The foot on the side of the motion (or of the turn) swings first.
         thr = self.params.standing_threshold
         lateral = reference[1] if abs(reference[1]) > thr else reference[2]
@@ -376,12 +380,21 @@ class WalkingPatternGenerator:
             )
             for side in (FootSide.LEFT, FootSide.RIGHT)
         }
+        # The body yaw at each landing and at that foot's next lift-off (a step and a double
+        # support later), for the hip-yaw range.
+        stance = (p.step_samples + p.double_support_samples) * T
+        stance_body_yaws = [
+            (self.body_yaw + wz * landing.boundary * T,
+             self.body_yaw + wz * (landing.boundary * T + stance))
+            for landing in landings
+        ]
         frozen = bool(landings) and landings[0].frozen
         yaws = self.orientation_qp.solve(
             landings,
             (feet_world[FootSide.LEFT][2], feet_world[FootSide.RIGHT][2]),
             ref_yaws,
             float(self.swing_target[2]) if frozen else None,
+            stance_body_yaws,
         )
         preview = SupportPreview.build(
             p,

@@ -142,7 +142,12 @@ def reference_build(
     half = preview.half_extent[inst]
     n_z = len(inst)
     per_pair = 4 if p.step_corner_cut_m > 0 else 2
-    n_rows = 2 * n_z + per_pair * n_kin + n_cap
+    lifts = [
+        (var, parent)
+        for var, parent in preview.kinematic_pairs
+        if preview.foothold_var[preview.landings[preview.variable_landings[var]].liftoff] >= 0
+    ]
+    n_rows = 2 * n_z + per_pair * n_kin + len(lifts) + n_cap
     A = np.zeros((n_rows, n))
     lower = np.empty(n_rows)
     upper = np.empty(n_rows)
@@ -192,7 +197,10 @@ def reference_build(
             A[row + 1, 2 * N + m + pvar] -= cp
         shift_x = cp * ox + sp * oy
         shift_y = -sp * ox + cp * oy
-        relative = preview.foothold_yaw[2 + preview.variable_landings[var]] - yaw
+        relative = max(
+            abs(preview.foothold_yaw[2 + preview.variable_landings[var]] - yaw),
+            abs(preview.foothold_yaw[landing.liftoff] - yaw),
+        )
         half_l, half_w = p.foot_length_m / 2, p.foot_width_m / 2
         separation = half_w + half_l * abs(np.sin(relative)) + half_w * np.cos(relative)
         inner = max(p.step_lateral_min_m, separation)
@@ -215,6 +223,29 @@ def reference_build(
             upper[row + 3] = p.step_backward_max_m + p.step_lateral_max_m - cut - shift_x
             upper[row + 3] += sigma * shift_y
         row += per_pair
+    for var, parent in lifts:
+        landing = preview.landings[preview.variable_landings[var]]
+        yaw = preview.foothold_yaw[parent]
+        cp, sp = np.cos(yaw), np.sin(yaw)
+        relative = max(
+            abs(preview.foothold_yaw[2 + preview.variable_landings[var]] - yaw),
+            abs(preview.foothold_yaw[landing.liftoff] - yaw),
+        )
+        half_l, half_w = p.foot_length_m / 2, p.foot_width_m / 2
+        separation = half_w + half_l * abs(np.sin(relative)) + half_w * np.cos(relative)
+        sigma = landing.side.lateral_sign
+        lvar = int(preview.foothold_var[landing.liftoff])
+        pvar = int(preview.foothold_var[parent])
+        if lvar >= 0:
+            A[row, 2 * N + lvar] += -sigma * sp
+            A[row, 2 * N + m + lvar] += sigma * cp
+        if pvar >= 0:
+            A[row, 2 * N + pvar] += sigma * sp
+            A[row, 2 * N + m + pvar] -= sigma * cp
+        d = preview.foothold_offset[landing.liftoff] - preview.foothold_offset[parent]
+        lower[row] = separation - sigma * (-sp * d[0] + cp * d[1])
+        upper[row] = INFINITY
+        row += 1
 
     # Not in Herdt 2010: bounds on the capture point xi = c + c_d / omega at t_N, in the
     # frame of the last polygon. When the plan ends standing, xi lies near the centre of

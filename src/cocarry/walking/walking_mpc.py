@@ -72,6 +72,8 @@ class _ConstraintMatrix:
         kinematic: (landing variable, parent foothold, cos and sin of the parent's yaw, the
             no-overlap lateral distance for the pair's relative yaw) per free landing.
         kinematic_rows: Rows per free landing (2 for the box, 4 with the cut corners).
+        liftoff: (lift-off foothold, parent foothold, lateral sign, cos and sin of the
+            parent's yaw, no-overlap distance) of each swing whose lift-off foot is a variable.
     """
 
     A: FloatArray
@@ -80,6 +82,7 @@ class _ConstraintMatrix:
     n_zmp: int
     kinematic: tuple[tuple[int, int, float, float, float], ...]
     kinematic_rows: int
+    liftoff: tuple[tuple[int, int, float, float, float, float], ...]
 
 
 @dataclass(frozen=True)
@@ -317,7 +320,7 @@ class WalkingMPC:
             preview.kinematic_pairs,
             preview.foothold_yaw.tobytes(),
             preview.foothold_var.tobytes(),
-            tuple(preview.landings[j].side for j in preview.variable_landings),
+            tuple((preview.landings[j].side, preview.landings[j].liftoff) for j in preview.variable_landings),
         )
         cached = self._constraints.get(key)
         if cached is not None:
@@ -332,7 +335,13 @@ class WalkingMPC:
         yaws[n_z] = preview.terminal_yaw
         n_kin = len(preview.kinematic_pairs)
         per_pair = 4 if self.params.step_corner_cut_m > 0 else 2
-        n_rows = 2 * n_z + per_pair * n_kin + 2
+        # A swing whose lift-off foot is a variable also bounds that foot (see below).
+        n_lift = sum(
+            1
+            for var, parent in preview.kinematic_pairs
+            if preview.foothold_var[preview.landings[preview.variable_landings[var]].liftoff] >= 0
+        )
+        n_rows = 2 * n_z + per_pair * n_kin + n_lift + 2
         A = np.zeros((n_rows, n))
         # Herdt 2010, Sec. III (ZMP constraints): the ZMP, in the frame of its support
         # polygon, within the polygon's half extents, Z = Pzs x + Pzu jerk. R[k] rotates
@@ -370,16 +379,44 @@ class WalkingMPC:
                 sigma = preview.landings[landing].side.lateral_sign
                 A[row + 2] = A[row] + sigma * A[row + 1]
                 A[row + 3] = -A[row] + sigma * A[row + 1]
-            # No overlap of the two soles (not in Herdt 2010): the landing's lateral distance
-            # from its parent, along the parent's y axis, at least the reach of the two soles
-            # for their relative yaw (known: the yaws are planned first).
-            relative_yaw = float(preview.foothold_yaw[2 + landing]) - yaw
-            separation = self.params.min_separation_m(relative_yaw)
+            # No overlap of the two soles (not in Herdt 2010), at any time: the swing foot
+            # moves on a straight line from its lift-off to its landing while its yaw turns
+            # with the same profile, so its lateral distance from the support foot (along
+            # the support's y axis) is linear along the swing. Bounding it at both ends by
+            # the soles' reach for the largest relative yaw of the swing (the reach grows
+            # with |yaw| below atan(length / width)) keeps them apart all along. The yaws
+            # are known (planned first), so the rows are linear.
+            fh = preview.landings[landing]
+            relative_land = float(preview.foothold_yaw[2 + landing]) - yaw
+            relative_lift = float(preview.foothold_yaw[fh.liftoff]) - yaw
+            separation = self.params.min_separation_m(
+                max(abs(relative_land), abs(relative_lift))
+            )
             kinematic.append((var, parent, cp, sp, separation))
             row += per_pair
+        lift_rows = []
+        for var, parent in preview.kinematic_pairs:
+            fh = preview.landings[preview.variable_landings[var]]
+            lvar = int(preview.foothold_var[fh.liftoff])
+            pvar = int(preview.foothold_var[parent])
+            if lvar < 0:
+                continue  # on the ground now: not bounded in the support's frame (see docs)
+            sigma = fh.side.lateral_sign
+            _, _, cp, sp, separation = kinematic[var]
+            # sigma * (lift-off - parent) along the parent's y axis >= separation.
+            if lvar >= 0:
+                A[row, 2 * N + lvar] += -sigma * sp
+                A[row, 2 * N + m + lvar] += sigma * cp
+            if pvar >= 0:
+                A[row, 2 * N + pvar] += sigma * sp
+                A[row, 2 * N + m + pvar] -= sigma * cp
+            lift_rows.append((fh.liftoff, parent, sigma, cp, sp, separation))
+            row += 1
         for array in (A, R):
             array.setflags(write=False)
-        entry = _ConstraintMatrix(A, R, pattern.rows, n_z, tuple(kinematic), per_pair)
+        entry = _ConstraintMatrix(
+            A, R, pattern.rows, n_z, tuple(kinematic), per_pair, tuple(lift_rows)
+        )
         if len(self._constraints) >= _CACHE_SIZE:
             self._constraints.clear()
         self._constraints[key] = entry
@@ -489,6 +526,12 @@ class WalkingMPC:
                 upper[row + 2] = forward + lateral_max - cut + shift_x + sigma * shift_y
                 upper[row + 3] = backward + lateral_max - cut - shift_x + sigma * shift_y
             row += per_pair
+        for liftoff, parent, sigma, cp, sp, separation in cm.liftoff:
+            dx = float(offsets[liftoff, 0] - offsets[parent, 0])
+            dy = float(offsets[liftoff, 1] - offsets[parent, 1])
+            lower[row] = separation - sigma * (-sp * dx + cp * dy)
+            upper[row] = INFINITY
+            row += 1
 
         # Not in Herdt 2010: bounds on the capture point xi = c + c_d / omega at t_N, in the
         # frame of the last polygon. When the plan ends standing, xi lies near the centre of

@@ -22,7 +22,8 @@ class ReferenceSaturation:
     the reference has stayed within the limits for ``release_ticks`` calls, so a reference
     riding on a limit does not log every few ticks.
 
-    The yaw rate is also rate-limited (``max_angular_acceleration_rad_s2``, the trunk's yaw
+    The yaw-rate bound is the smaller of ``max_angular_velocity_rad_s`` and the rate the feet
+    can follow, ``max_relative_yaw_rad`` per step. The yaw rate is also rate-limited (``max_angular_acceleration_rad_s2``, the trunk's yaw
     acceleration limit of jrl-walkgen's ``OrientationsPreview``) when ``period_s`` is given:
     it moves towards the requested one by at most that acceleration times the period per
     call. This is the body's dynamics, not a fault, and is not logged.
@@ -40,10 +41,15 @@ class ReferenceSaturation:
         self._max_dw = math.inf if period_s is None else params.max_angular_acceleration_rad_s2 * period_s
         self._wz = 0.0
         self._within = [0, 0, 0]
+        # The feet turn by at most the relative yaw bound per step: a faster body would leave
+        # them behind (beyond the hip-yaw range).
+        turn = min(
+            params.max_angular_velocity_rad_s, params.max_relative_yaw_rad / params.step_duration_s
+        )
         self.bounds = (
             (-params.max_backward_velocity_m_s, params.max_forward_velocity_m_s),
             (-params.max_lateral_velocity_m_s, params.max_lateral_velocity_m_s),
-            (-params.max_angular_velocity_rad_s, params.max_angular_velocity_rad_s),
+            (-turn, turn),
         )
         self.saturated = [False, False, False]
         self.non_finite = False

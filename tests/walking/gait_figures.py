@@ -132,9 +132,7 @@ def turn_figures(traj: Trajectory, t0: float, t1: float) -> dict[str, float]:
         for i in np.flatnonzero(inside)
     ]
     widths = [
-        abs(_local(foot, support)[1])
-        for t, _, foot, support in landings(traj)
-        if t0 <= t <= t1
+        abs(_local(foot, support)[1]) for t, _, foot, support in landings(traj) if t0 <= t <= t1
     ]
     # The body's yaw rate over 0.1 s windows.
     t, yaw = traj.time_s[inside], traj.body_yaw[inside]

@@ -49,13 +49,25 @@ def run_reference_sequence(params: WalkingParameters) -> tuple[Trajectory, Walki
         ref = [r for r in references if r[0] <= t + 1e-9][-1]
         s = gen.step((ref[1], ref[2], ref[3]))
         rows.append(
-            [s.time_s, *s.com_position[:2], *s.zmp, *s.left_foot_pose, *s.right_foot_pose,
-             s.body_yaw]
+            [
+                s.time_s,
+                *s.com_position[:2],
+                *s.zmp,
+                *s.left_foot_pose,
+                *s.right_foot_pose,
+                s.body_yaw,
+            ]
         )
     a = np.array(rows)
     traj = Trajectory(
-        a[:, 0], a[:, 1:3], a[:, 3:5], a[:, 5:9], a[:, 9:13],
-        params.foot_length_m, params.foot_width_m, a[:, 13],
+        a[:, 0],
+        a[:, 1:3],
+        a[:, 3:5],
+        a[:, 5:9],
+        a[:, 9:13],
+        params.foot_length_m,
+        params.foot_width_m,
+        a[:, 13],
     )
     return traj, gen
 

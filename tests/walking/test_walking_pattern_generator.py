@@ -13,6 +13,7 @@ from cocarry.walking import (
     WalkingParameters,
     WalkingPatternGenerator,
 )
+from walking.gait_figures import GROUND_Z, soles_overlap
 from walking.walking_helpers import (
     random_references,
     run,
@@ -259,3 +260,15 @@ def test_no_infeasible_qp_for_stops_during_start_up_and_fast_turning_starts(
     for state in r.states:
         hull = support_hull(state, PARAMS, margin=False)
         assert signed_distance_inside(state.zmp, hull) > 0.0, state.time_s
+
+
+def test_soles_never_overlap_on_the_ground(random_run) -> None:  # type: ignore[no-untyped-def]
+    # The no-overlap rows of the QP (docs/walking.md): the soles never overlap while both
+    # feet are down. In the air the swing foot's outline may cross the support foot's in
+    # fast turns (measured 64 to 138 ticks of 12000 over the three runs; see the docs).
+    p = PARAMS
+    for state in random_run.states:
+        left, right = state.left_foot_pose, state.right_foot_pose
+        if left[2] < GROUND_Z and right[2] < GROUND_Z:
+            assert not soles_overlap(left, right, p.foot_length_m, p.foot_width_m), state.time_s
+    assert random_run.generator.clearance_relaxations <= 10

@@ -38,7 +38,9 @@ class ReferenceSaturation:
         self, params: WalkingParameters, release_ticks: int = 100, period_s: float | None = None
     ) -> None:
         self.release_ticks = release_ticks
-        self._max_dw = math.inf if period_s is None else params.max_angular_acceleration_rad_s2 * period_s
+        self._max_dw = (
+            math.inf if period_s is None else params.max_angular_acceleration_rad_s2 * period_s
+        )
         self._wz = 0.0
         self._within = [0, 0, 0]
         # The feet turn by at most the relative yaw bound per step: a faster body would leave

@@ -26,7 +26,9 @@ class WalkingQP:
     """One QP: ``min 1/2 U' H U + g' U`` s.t. ``lower <= A U <= upper``.
 
     ``U = [jerk_x (N), jerk_y (N), foot_x (m), foot_y (m)]``. ``H`` and ``A`` are read-only:
-    they are cached and may be shared with the QPs of other samples.
+    they are cached and may be shared with the QPs of other samples. ``clearance_rows`` is the
+    range [start, stop) of the rows that keep a variable lift-off foot clear of its swing's
+    support foot.
     """
 
     H: FloatArray
@@ -35,6 +37,7 @@ class WalkingQP:
     lower: FloatArray
     upper: FloatArray
     n_footsteps: int
+    clearance_rows: tuple[int, int] = (0, 0)
 
 
 #: Constraint matrices kept (one per support pattern and yaws; cleared when full).
@@ -99,6 +102,8 @@ class MPCSolution:
         com_velocity: (N, 2) predicted CoM velocity [m/s].
         build_time_s: Time spent building the QP [s].
         solve_time_s: Time spent in the solver [s].
+        clearance_relaxed: The QP was infeasible with the lift-off clearance rows and was
+            solved without them.
     """
 
     success: bool
@@ -110,6 +115,7 @@ class MPCSolution:
     com_velocity: FloatArray
     build_time_s: float
     solve_time_s: float
+    clearance_relaxed: bool = False
 
 
 class WalkingMPC:
@@ -320,7 +326,10 @@ class WalkingMPC:
             preview.kinematic_pairs,
             preview.foothold_yaw.tobytes(),
             preview.foothold_var.tobytes(),
-            tuple((preview.landings[j].side, preview.landings[j].liftoff) for j in preview.variable_landings),
+            tuple(
+                (preview.landings[j].side, preview.landings[j].liftoff)
+                for j in preview.variable_landings
+            ),
         )
         cached = self._constraints.get(key)
         if cached is not None:
@@ -389,9 +398,7 @@ class WalkingMPC:
             fh = preview.landings[landing]
             relative_land = float(preview.foothold_yaw[2 + landing]) - yaw
             relative_lift = float(preview.foothold_yaw[fh.liftoff]) - yaw
-            separation = self.params.min_separation_m(
-                max(abs(relative_land), abs(relative_lift))
-            )
+            separation = self.params.min_separation_m(max(abs(relative_land), abs(relative_lift)))
             kinematic.append((var, parent, cp, sp, separation))
             row += per_pair
         lift_rows = []
@@ -526,6 +533,7 @@ class WalkingMPC:
                 upper[row + 2] = forward + lateral_max - cut + shift_x + sigma * shift_y
                 upper[row + 3] = backward + lateral_max - cut - shift_x + sigma * shift_y
             row += per_pair
+        clearance_start = row
         for liftoff, parent, sigma, cp, sp, separation in cm.liftoff:
             dx = float(offsets[liftoff, 0] - offsets[parent, 0])
             dy = float(offsets[liftoff, 1] - offsets[parent, 1])
@@ -551,7 +559,9 @@ class WalkingMPC:
         cu, cv = float(const[0, n_z]), float(const[1, n_z])
         lower[row], upper[row] = bx[0] - cu, bx[1] - cu
         lower[row + 1], upper[row + 1] = by[0] - cv, by[1] - cv
-        return WalkingQP(H, g, A, lower, upper, m)
+        return WalkingQP(
+            H, g, A, lower, upper, m, (clearance_start, clearance_start + len(cm.liftoff))
+        )
 
     def _warm_start(self, preview: SupportPreview) -> FloatArray | None:
         if self._previous_jerk is None:
@@ -587,6 +597,17 @@ class WalkingMPC:
         warm = self._warm_start(preview)
         t1 = time.perf_counter()
         result = self.solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, warm)
+        start, stop = qp.clearance_rows
+        relaxed = False
+        if not result.success and stop > start:
+            # The lift-off clearance of a later swing may conflict with the balance of this
+            # one (fast turns on the spot): solved again without it, the soles still never
+            # overlap on the ground (the landing rows stay), only in the air.
+            lower = qp.lower.copy()
+            lower[start:stop] = -INFINITY
+            qp = WalkingQP(qp.H, qp.g, qp.A, lower, qp.upper, qp.n_footsteps, (0, 0))
+            result = self.solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, warm)
+            relaxed = result.success
         t2 = time.perf_counter()
         N, m = self.N, qp.n_footsteps
         U = result.x
@@ -615,6 +636,7 @@ class WalkingMPC:
             com_velocity=com_velocity,
             build_time_s=t1 - t0,
             solve_time_s=t2 - t1,
+            clearance_relaxed=relaxed,
         )
         self.last_qp, self.last_warm_start, self.last_solution = qp, warm, solution
         return solution

@@ -135,6 +135,8 @@ class WalkingPatternGenerator:
         self.last_preview: SupportPreview | None = None
         self._last_status = "not solved"
         self.failures = 0
+        #: Samples solved without the lift-off clearance rows (infeasible with them).
+        self.clearance_relaxations = 0
         #: Touchdowns so far (a host re-synchronises its own frames on them).
         self.touchdowns = 0
         #: The foot of the last touchdown.
@@ -384,8 +386,10 @@ class WalkingPatternGenerator:
         # support later), for the hip-yaw range.
         stance = (p.step_samples + p.double_support_samples) * T
         stance_body_yaws = [
-            (self.body_yaw + wz * landing.boundary * T,
-             self.body_yaw + wz * (landing.boundary * T + stance))
+            (
+                self.body_yaw + wz * landing.boundary * T,
+                self.body_yaw + wz * (landing.boundary * T + stance),
+            )
             for landing in landings
         ]
         frozen = bool(landings) and landings[0].frozen
@@ -424,6 +428,8 @@ class WalkingPatternGenerator:
     def _accept(self, solution: MPCSolution, preview: SupportPreview) -> None:
         p = self.params
         self._last_status = solution.status
+        if solution.clearance_relaxed:
+            self.clearance_relaxations += 1
         self._plan_jerk = solution.jerk.copy()
         self._plan_states = preview.states
         self._plan_index = 0

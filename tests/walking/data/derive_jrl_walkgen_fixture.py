@@ -37,8 +37,13 @@ RUN = {
     "single_support_s": 0.7,
     "double_support_s": 0.1,
     # (from time [s], vx [m/s], vy [m/s], wz [rad/s]); the file ends at 28.135 s
-    "references": [[0.0, 0.2, 0.0, 0.0], [5.0, 0.2, 0.0, 0.1], [10.0, 0.2, 0.0, -0.1],
-                   [15.0, 0.0, 0.0, 10.0], [25.0, 0.0, 0.0, 0.0]],
+    "references": [
+        [0.0, 0.2, 0.0, 0.0],
+        [5.0, 0.2, 0.0, 0.1],
+        [10.0, 0.2, 0.0, -0.1],
+        [15.0, 0.0, 0.0, 10.0],
+        [25.0, 0.0, 0.0, 0.0],
+    ],
     "end_s": 28.135,
 }
 #: Windows of the figures [s]: steady straight walking, the turns, the turn on the spot.
@@ -80,8 +85,13 @@ def main(argv: list[str] | None = None) -> None:
         "turns": turn_figures(traj, *TURNS),
         "on_the_spot": turn_figures(traj, *ON_THE_SPOT),
         "landings": [
-            [round(t, 3), side, round(float(f[0]), 4), round(float(f[1]), 4),
-             round(math.degrees(float(f[3])), 2)]
+            [
+                round(t, 3),
+                side,
+                round(float(f[0]), 4),
+                round(float(f[1]), 4),
+                round(math.degrees(float(f[3])), 2),
+            ]
             for t, side, f, _ in landings(traj)
         ],
     }

@@ -13,8 +13,8 @@ import math
 import numpy as np
 
 from cocarry.walking import SupportPreview, WalkingMPC, WalkingQP
-from cocarry.walking.support_phase import FootSide
 from cocarry.walking.qp_solver import INFINITY
+from cocarry.walking.support_phase import FootSide
 from cocarry.walking.walking_mpc import FloatArray
 
 

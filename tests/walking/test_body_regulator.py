@@ -123,7 +123,8 @@ def test_feedforward_uses_the_given_hands_velocity_with_saturation() -> None:
     hands = (REG.hands_offset_m, 0.0, 0.0)  # desired CoM on the CoM: no proportional action
     reg = BodyFollowsHandsRegulator(REG)
     vx, vy, wz = reg.step(hands, state, hands_velocity_world=(0.3, -0.1, 0.0))
-    assert (vx, vy, wz) == pytest.approx((0.3, -0.1, 0.0))
+    dz = REG.feedforward_dead_zone_m_s  # the noise dead-zone is taken off
+    assert (vx, vy, wz) == pytest.approx((0.3 - dz, -0.1 + dz, 0.0))
     vx, _, _ = reg.step(hands, state, hands_velocity_world=(5.0, 0.0, 0.0))
     assert vx == pytest.approx(REG.max_feedforward_velocity_m_s)
     off = BodyFollowsHandsRegulator(BodyFollowsHandsParameters(feedforward=False))
@@ -152,7 +153,7 @@ def test_a_moving_hand_or_an_error_beyond_a_dead_zone_is_not_rest() -> None:
     reg = BodyFollowsHandsRegulator(REG)
     reg.lateral_integral_m_s = 0.01
     moving = reg.step((REG.hands_offset_m, 0.0, 0.0), walking, hands_velocity_world=(0.1, 0, 0))
-    assert moving == pytest.approx((0.1, 0.01, 0.0))
+    assert moving == pytest.approx((0.1 - REG.feedforward_dead_zone_m_s, 0.01, 0.0))
     far = reg.step((REG.hands_offset_m + 0.1, 0.0, 0.0), walking, (0.0, 0.0, 0.0))
     assert far[0] == pytest.approx(REG.gain_x * (0.1 - REG.dead_zone_x_m))
     assert far[1] == pytest.approx(0.01)
@@ -170,3 +171,37 @@ def test_after_a_walk_the_legs_stand_again() -> None:
         state = gen.step(reg.step(hands, state))
     assert state.timing_phase == "standing"
     assert reg.rest_ticks > 100
+
+
+def test_noisy_resting_hands_give_no_feedforward_and_the_rest_has_hysteresis() -> None:
+    # Hands at rest but jittering (a few mm/s, as the partner's force noise moves the
+    # admittance output): the estimated velocity stays inside the feed-forward dead-zone, the
+    # output is zero. An error just past the dead-zone edge does not leave the rest; one
+    # beyond the resume threshold does.
+    gen = WalkingPatternGenerator()
+    state = gen.step((0.0, 0.0, 0.0))
+    reg = BodyFollowsHandsRegulator(REG)
+    rng = np.random.default_rng(3)
+    dt = gen.control_period_s
+    outputs = []
+    for i in range(400):
+        jitter = rng.normal(0.0, 2e-4, 3)  # 0.2 mm of noise per tick, white
+        hands = (REG.hands_offset_m + jitter[0], jitter[1], jitter[2])
+        state = dataclasses.replace(state, time_s=(i + 1) * dt)
+        outputs.append(reg.step(hands, state))
+    assert max(abs(v) for out in outputs for v in out) == 0.0
+    assert reg.resting
+    edge = REG.dead_zone_x_m + 0.5 * REG.resume_velocity / REG.gain_x
+    state = dataclasses.replace(state, time_s=state.time_s + dt)
+    still = (0.0, 0.0, 0.0)
+    assert reg.step((REG.hands_offset_m + edge, 0.0, 0.0), state, still) == (0.0, 0.0, 0.0)
+    beyond = REG.dead_zone_x_m + 2.0 * REG.resume_velocity / REG.gain_x
+    state = dataclasses.replace(state, time_s=state.time_s + dt)
+    vx, _, _ = reg.step((REG.hands_offset_m + beyond, 0.0, 0.0), state, still)
+    assert vx > REG.resume_velocity
+    assert not reg.resting
+
+
+def test_resume_below_rest_is_an_invalid_parameter() -> None:
+    with pytest.raises(InvalidParameter, match="resume_velocity"):
+        BodyFollowsHandsParameters(rest_velocity=0.02, resume_velocity=0.01)

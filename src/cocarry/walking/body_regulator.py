@@ -39,11 +39,13 @@ class BodyFollowsHandsRegulator:
     At rest (the proportional and feed-forward output below ``params.rest_velocity`` on every
     axis) the output is zero and the integral cleared: the generator stands only once every
     reference is below its standing threshold, so the integral alone would otherwise keep the
-    robot stepping in place after any walk.
+    robot stepping in place after any walk. The rest is left only once the output exceeds
+    ``params.resume_velocity`` (hysteresis).
 
     Feed-forward (``params.feedforward``, on by default; not in the paper): the velocity of the
-    desired CoM pose, in the robot frame and saturated, is added to the proportional output, so
-    that following hands at a constant velocity needs no error. The hands' velocity is passed
+    desired CoM pose, in the robot frame, through a dead-zone (the noise of the estimate: the
+    hands at rest give none) and saturated, is added to the proportional output, so that
+    following hands at a constant velocity needs no error. The hands' velocity is passed
     to :meth:`step` or, if not, estimated from successive poses through a first-order low-pass.
 
     Args:
@@ -63,6 +65,8 @@ class BodyFollowsHandsRegulator:
         self._hands_velocity = (0.0, 0.0, 0.0)
         #: Ticks at which there was nothing to follow (zero output).
         self.rest_ticks = 0
+        #: At rest: the output stays zero until it exceeds ``params.resume_velocity``.
+        self.resting = False
 
     def _clear_integral(self) -> None:
         self.lateral_integral_m_s = 0.0
@@ -70,8 +74,9 @@ class BodyFollowsHandsRegulator:
         self._cycle_time = 0.0
 
     def reset(self) -> None:
-        """Clear the integral term and the hands' velocity estimate."""
+        """Clear the integral term, the rest latch and the hands' velocity estimate."""
         self._clear_integral()
+        self.resting = False
         self._last_time = None
         self._last_hands = None
         self._hands_velocity = (0.0, 0.0, 0.0)
@@ -126,21 +131,28 @@ class BodyFollowsHandsRegulator:
             # c_d' = v_hands - offset * yaw' (-sin, cos)(yaw), in the robot frame, saturated.
             dvx = hvx + p.hands_offset_m * hwz * math.sin(hyaw)
             dvy = hvy - p.hands_offset_m * hwz * math.cos(hyaw)
+            # The dead-zones remove the noise of the estimate (the hands at rest), as the
+            # position dead-zones remove the walking sway.
             limit, yaw_limit = p.max_feedforward_velocity_m_s, p.max_feedforward_yaw_rate_rad_s
+            dz, dzw = p.feedforward_dead_zone_m_s, p.feedforward_dead_zone_rad_s
             ff = (
-                _clamp(c * dvx + s * dvy, limit),
-                _clamp(-s * dvx + c * dvy, limit),
-                _clamp(hwz, yaw_limit),
+                _clamp(_dead_zone(c * dvx + s * dvy, dz), limit),
+                _clamp(_dead_zone(-s * dvx + c * dvy, dz), limit),
+                _clamp(_dead_zone(hwz, dzw), yaw_limit),
             )
             self.feedforward_local = ff
             vx, vy, wz = vx + ff[0], vy + ff[1], wz + ff[2]
-        if max(abs(vx), abs(vy), abs(wz)) < p.rest_velocity:
+        largest = max(abs(vx), abs(vy), abs(wz))
+        if largest < p.rest_velocity or (self.resting and largest <= p.resume_velocity):
             # At rest: nothing to follow but the integral, which must not walk alone (the
             # generator stands only once every reference is below its standing threshold, so
-            # an integral of a few mm/s kept the robot stepping in place for ever).
+            # an integral of a few mm/s kept the robot stepping in place for ever). Once at
+            # rest, the output stays zero until it clearly exceeds the rest threshold.
             self._clear_integral()
             self.rest_ticks += 1
+            self.resting = True
             return (0.0, 0.0, 0.0)
+        self.resting = False
         if walking_state.is_walking:
             self._cycle_sum += ey * dt
             self._cycle_time += dt

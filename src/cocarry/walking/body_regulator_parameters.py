@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cocarry.errors import InvalidParameter
 from cocarry.parameters import Parameters, param
 
 
@@ -30,10 +31,18 @@ class BodyFollowsHandsParameters(Parameters):
         0.05, "m/s", "bound of the lateral integral term (anti wind-up)", ge=0
     )
     rest_velocity: float = param(
-        1e-3,
+        0.01,
         "m/s, rad/s",
         "proportional plus feed-forward output below which, on every axis, there is nothing "
-        "to follow: zero output, integral cleared (the walking generator's standing threshold)",
+        "to follow: the regulator rests (zero output, integral cleared); a step at 1 cm/s "
+        "moves the body 8 mm",
+        gt=0,
+    )
+    resume_velocity: float = param(
+        0.02,
+        "m/s, rad/s",
+        "at rest, the output stays zero until it exceeds this on some axis (hysteresis, so "
+        "that an error hovering at a dead-zone edge does not start and stop the legs)",
         gt=0,
     )
     feedforward: bool = param(
@@ -47,9 +56,26 @@ class BodyFollowsHandsParameters(Parameters):
         "low-pass on the hands' velocity when it is estimated from successive poses",
         ge=0,
     )
+    feedforward_dead_zone_m_s: float = param(
+        0.01,
+        "m/s",
+        "dead-zone of the feed-forward on each horizontal axis: a hands' velocity estimate "
+        "below it is noise (the partner's force noise moves the admittance output by a few "
+        "mm/s at rest), so resting hands give no feed-forward",
+        ge=0,
+    )
+    feedforward_dead_zone_rad_s: float = param(
+        0.01, "rad/s", "dead-zone of the feed-forward yaw rate", ge=0
+    )
     max_feedforward_velocity_m_s: float = param(
         0.4, "m/s", "saturation of the feed-forward on each horizontal axis", ge=0
     )
     max_feedforward_yaw_rate_rad_s: float = param(
         0.5, "rad/s", "saturation of the feed-forward yaw rate", ge=0
     )
+
+    def validate(self) -> None:
+        if self.resume_velocity < self.rest_velocity:
+            raise InvalidParameter(
+                "resume_velocity", self.resume_velocity, f">= rest_velocity = {self.rest_velocity}"
+            )

@@ -23,10 +23,11 @@ class ReferenceSaturation:
     riding on a limit does not log every few ticks.
 
     The yaw-rate bound is the smaller of ``max_angular_velocity_rad_s`` and the rate the feet
-    can follow, ``max_relative_yaw_rad`` per step. The yaw rate is also rate-limited (``max_angular_acceleration_rad_s2``, the trunk's yaw
-    acceleration limit of jrl-walkgen's ``OrientationsPreview``) when ``period_s`` is given:
-    it moves towards the requested one by at most that acceleration times the period per
-    call. This is the body's dynamics, not a fault, and is not logged.
+    can follow, ``max_relative_yaw_rad`` per step. The yaw rate is also rate-limited
+    (``max_angular_acceleration_rad_s2``, as the trunk's yaw acceleration limit of
+    jrl-walkgen's ``OrientationsPreview``) when ``period_s`` is given: it moves towards the
+    requested one by at most that acceleration times the period per call. This is the body's
+    dynamics, not a fault, and is not logged.
 
     Args:
         params: Walking parameters (velocity limits).

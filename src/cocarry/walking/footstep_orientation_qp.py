@@ -116,12 +116,17 @@ class FootstepOrientationQP:
                     rows.append(row)
                     lower.append(body_yaw + lo)
                     upper.append(body_yaw + hi)
-        H = np.eye(n_var)
-        g = -np.asarray(refs)
+        ref = np.asarray(refs)
         A = np.array(rows) if rows else np.zeros((0, n_var))
-        result = self.solver.solve(H, g, A, np.array(lower), np.array(upper))
-        if not result.success:
-            raise SolverFailure(f"footstep orientation QP: {result.status}")
-        return np.array([c if v < 0 else float(result.x[v]) for v, c in expr[2:]], dtype=float)[
-            :n_land
-        ]
+        lower_bound, upper_bound = np.array(lower), np.array(upper)
+        row_values = A @ ref
+        if np.all(row_values >= lower_bound) and np.all(row_values <= upper_bound):
+            # The cost 1/2 |yaw - ref|^2 is least at ref: if ref is feasible, it is the
+            # solution (straight walking, steady turns within the bounds), no solver needed.
+            yaws = ref
+        else:
+            result = self.solver.solve(np.eye(n_var), -ref, A, lower_bound, upper_bound)
+            if not result.success:
+                raise SolverFailure(f"footstep orientation QP: {result.status}")
+            yaws = result.x
+        return np.array([c if v < 0 else float(yaws[v]) for v, c in expr[2:]], dtype=float)[:n_land]

@@ -159,6 +159,7 @@ class SupportPreview:
         feet_world: Mapping[FootSide, tuple[float, float, float]],
         landing_yaws: Sequence[float],
         frozen_landing_xy: tuple[float, float] | None,
+        cache: dict[tuple[object, ...], ContactTopology] | None = None,
     ) -> SupportPreview:
         """Assemble the geometry.
 
@@ -170,16 +171,145 @@ class SupportPreview:
                 for a foot in the air).
             landing_yaws: Yaw of each landing [rad], from the orientation QP.
             frozen_landing_xy: Position of the first landing if it is frozen.
+            cache: Optional dict, owned by the caller and used with one ``params`` only,
+                that keeps the contact topology (which foothold supports each instant, the
+                variables, the centre weights) by timing pattern: it repeats every step.
         """
+        first = states[0].step_index
+        key = (
+            tuple(
+                (st.phase, st.samples_left, st.support_side, st.step_index - first) for st in states
+            ),
+            tuple(landings),
+        )
+        topo = cache.get(key) if cache is not None else None
+        if topo is None:
+            topo = ContactTopology.of(params, states, landings)
+            if cache is not None:
+                if len(cache) >= 256:
+                    cache.clear()
+                cache[key] = topo
         N = len(states) - 1
         n_fh = 2 + len(landings)
         yaw = np.empty(n_fh)
         offset = np.zeros((n_fh, 2))
-        for i, side in enumerate((FootSide.LEFT, FootSide.RIGHT)):
-            x, y, th = feet_world[side]
-            offset[i] = (x, y)
-            yaw[i] = th
+        left, right = feet_world[FootSide.LEFT], feet_world[FootSide.RIGHT]
+        offset[0] = left[0], left[1]
+        offset[1] = right[0], right[1]
+        yaw[0], yaw[1] = left[2], right[2]
         yaw[2:] = landing_yaws
+        if topo.frozen >= 0:
+            if frozen_landing_xy is None:
+                raise CocarryError("a frozen landing needs its position")
+            offset[topo.frozen] = frozen_landing_xy
+        # Closing steps: parent + R(parent yaw) (0, +-spacing).
+        for fh, parent, lateral in topo.closing:
+            th = float(yaw[parent])
+            offset[fh, 0] = offset[parent, 0] - math.sin(th) * lateral
+            offset[fh, 1] = offset[parent, 1] + math.cos(th) * lateral
+            yaw[fh] = th
+
+        hx = params.foot_length_m / 2 - params.zmp_margin_x_m
+        hy = params.foot_width_m / 2 - params.zmp_margin_y_m
+        support = topo.support
+        centre_offset = offset[support]
+        polygon_yaw = yaw[support]
+        half = np.empty((N, 2))
+        half[:, 0] = hx
+        half[:, 1] = hy
+        for k, a, b in topo.pairs_at:
+            mean_yaw = 0.5 * (yaw[a] + yaw[b])
+            c, sn = math.cos(mean_yaw), math.sin(mean_yaw)
+            dx, dy = offset[b, 0] - offset[a, 0], offset[b, 1] - offset[a, 1]
+            centre_offset[k] = 0.5 * (offset[a] + offset[b])
+            polygon_yaw[k] = mean_yaw
+            half[k, 0] = max(hx - abs(c * dx + sn * dy) / 2, 0.0)
+            half[k, 1] = hy + abs(-sn * dx + c * dy) / 2
+        extra_instant: list[int] = []
+        extra_yaw: list[float] = []
+        for k, old_foot, new_foot, frac in topo.sliding_at:
+            # Sliding box of a double support: centre (1 - s) p_old + s p_new, bounded in the
+            # frames of both feet.
+            centre_offset[k] = (1 - frac) * offset[old_foot] + frac * offset[new_foot]
+            if abs(yaw[old_foot] - yaw[new_foot]) > 1e-9:
+                extra_instant.append(k)
+                extra_yaw.append(float(yaw[old_foot]))
+        last = N - 1
+        if topo.terminal_foot >= 0:
+            # The capture point bound refers to the new support foot.
+            terminal_offset = offset[topo.terminal_foot].copy()
+            terminal_yaw = float(yaw[topo.terminal_foot])
+        else:
+            terminal_offset = centre_offset[last].copy()
+            terminal_yaw = float(polygon_yaw[last])
+        return cls(
+            states=tuple(states),
+            landings=tuple(landings),
+            foothold_var=topo.foothold_var,
+            foothold_offset=offset,
+            foothold_yaw=yaw,
+            centre_weight=topo.weight,
+            centre_offset=centre_offset,
+            polygon_yaw=polygon_yaw,
+            half_extent=half,
+            extra_instant=np.array(extra_instant, dtype=np.int64),
+            extra_yaw=np.array(extra_yaw, dtype=float),
+            variable_landings=topo.variable_landings,
+            kinematic_pairs=topo.kinematic_pairs,
+            support_foothold=support,
+            terminal_weight=topo.terminal_weight,
+            terminal_offset=terminal_offset,
+            terminal_yaw=terminal_yaw,
+            terminal_half=half[last].copy(),
+            terminal_capture=topo.terminal_capture,
+            terminal_side=topo.terminal_side,
+        )
+
+
+@dataclass(frozen=True)
+class ContactTopology:
+    """The contact topology of a timing pattern: independent of where the feet are.
+
+    Attributes:
+        support: (N,) foothold each instant's polygon is attached to.
+        pairs_at: (instant, foot a, foot b) of each two-feet rectangle (standing, starting).
+        sliding_at: (instant, old foot, new foot, fraction s) inside a walking double support.
+        foothold_var: (F,) footstep variable of each foothold, -1 if known (read-only).
+        variable_landings: Landing index of each footstep variable.
+        kinematic_pairs: (landing var, parent foothold) of each free landing.
+        weight: (N, m) centre weights (read-only).
+        closing: (foothold, parent foothold, lateral offset [m]) of each closing step.
+        frozen: Foothold of a frozen first landing, -1 if none.
+        terminal_foot: Foothold the capture point of t_N refers to inside a double support,
+            -1 when it is the last polygon.
+        terminal_weight: (m,) footstep weights of that centre (read-only).
+        terminal_capture: The horizon ends standing.
+        terminal_side: Lateral sign of the support foot at t_N, 0 for two feet.
+    """
+
+    support: IntArray
+    pairs_at: tuple[tuple[int, int, int], ...]
+    sliding_at: tuple[tuple[int, int, int, float], ...]
+    foothold_var: IntArray
+    variable_landings: tuple[int, ...]
+    kinematic_pairs: tuple[tuple[int, int], ...]
+    weight: FloatArray
+    closing: tuple[tuple[int, int, float], ...]
+    frozen: int
+    terminal_foot: int
+    terminal_weight: FloatArray
+    terminal_capture: bool
+    terminal_side: float
+
+    @classmethod
+    def of(
+        cls,
+        params: WalkingParameters,
+        states: Sequence[TimingState],
+        landings: Sequence[PreviewedLanding],
+    ) -> ContactTopology:
+        N = len(states) - 1
+        n_fh = 2 + len(landings)
         # Which landings own a decision variable: the free ones the polygons refer to.
         source = list(range(n_fh))  # foothold whose variable a foothold uses
         for j, landing in enumerate(landings):
@@ -236,100 +366,71 @@ class SupportPreview:
                 used.add(source[landings[j].parent])
         variable_landings: list[int] = []
         fh_var = np.full(n_fh, -1, dtype=np.int64)
+        frozen = -1
         for j, landing in enumerate(landings):
             fh = 2 + j
             if landing.closing:
                 continue
             if landing.frozen:
-                if frozen_landing_xy is None:
-                    raise CocarryError("a frozen landing needs its position")
-                offset[fh] = frozen_landing_xy
+                frozen = fh
             elif fh in used:
                 fh_var[fh] = len(variable_landings)
                 variable_landings.append(j)
-        # Closing steps: parent + R(parent yaw) (0, +-spacing).
+        closing = []
         for j, landing in enumerate(landings):
             if landing.closing:
                 fh = 2 + j
-                p = landing.parent
-                lateral = landing.side.lateral_sign * params.feet_spacing_m
-                offset[fh] = offset[p] + _rotation(yaw[p]) @ np.array([0.0, lateral])
-                fh_var[fh] = fh_var[p]
-                yaw[fh] = yaw[p]
+                fh_var[fh] = fh_var[landing.parent]
+                closing.append(
+                    (fh, landing.parent, landing.side.lateral_sign * params.feet_spacing_m)
+                )
 
         def side_of(fh: int) -> float:
             if fh < 2:
                 return 1.0 if fh == 0 else -1.0
             return landings[fh - 2].side.lateral_sign
 
-        hx = params.foot_length_m / 2 - params.zmp_margin_x_m
-        hy = params.foot_width_m / 2 - params.zmp_margin_y_m
         m = len(variable_landings)
         weight = np.zeros((N, m))
         for k in range(N):
             var = fh_var[support[k]]
             if var >= 0:
                 weight[k, var] = 1.0
-        centre_offset = offset[support].copy()
-        polygon_yaw = yaw[support].copy()
-        half = np.tile([hx, hy], (N, 1))
-        for k in np.flatnonzero(pair_partner >= 0).tolist():
-            a, b = int(support[k]), int(pair_partner[k])
-            mean_yaw = 0.5 * (yaw[a] + yaw[b])
-            delta = _rotation(mean_yaw).T @ (offset[b] - offset[a])
-            centre_offset[k] = 0.5 * (offset[a] + offset[b])
-            polygon_yaw[k] = mean_yaw
-            half[k, 0] = max(hx - abs(delta[0]) / 2, 0.0)
-            half[k, 1] = hy + abs(delta[1]) / 2
-        extra_instant: list[int] = []
-        extra_yaw: list[float] = []
+        sliding_at = []
         for k in np.flatnonzero(sliding_from >= 0).tolist():
-            # Sliding box of a double support: centre (1 - s) p_old + s p_new, bounded in the
-            # frames of both feet.
-            new_foot, old_foot, frac = int(support[k]), int(sliding_from[k]), sliding_s[k]
-            centre_offset[k] = (1 - frac) * offset[old_foot] + frac * offset[new_foot]
+            new_foot, old_foot, frac = int(support[k]), int(sliding_from[k]), float(sliding_s[k])
             weight[k] *= frac
             var = fh_var[old_foot]
             if var >= 0:
                 weight[k, var] += 1 - frac
-            polygon_yaw[k] = yaw[new_foot]
-            if abs(yaw[old_foot] - yaw[new_foot]) > 1e-9:
-                extra_instant.append(k)
-                extra_yaw.append(float(yaw[old_foot]))
+            sliding_at.append((k, old_foot, new_foot, frac))
+        pairs_at = tuple(
+            (k, int(support[k]), int(pair_partner[k]))
+            for k in np.flatnonzero(pair_partner >= 0).tolist()
+        )
         last = N - 1
         terminal_weight = weight[last].copy()
-        terminal_offset = centre_offset[last].copy()
-        terminal_yaw = float(polygon_yaw[last])
+        terminal_foot = -1
         if sliding_from[last] >= 0:
-            # The capture point bound refers to the new support foot.
-            foot = int(support[last])
+            terminal_foot = int(support[last])
             terminal_weight[:] = 0.0
-            if fh_var[foot] >= 0:
-                terminal_weight[fh_var[foot]] = 1.0
-            terminal_offset = offset[foot].copy()
-            terminal_yaw = float(yaw[foot])
-        terminal_half = half[last].copy()
-
+            if fh_var[terminal_foot] >= 0:
+                terminal_weight[fh_var[terminal_foot]] = 1.0
         pairs = tuple((int(fh_var[2 + j]), landings[j].parent) for j in variable_landings)
+        for array in (support, fh_var, weight, terminal_weight):
+            array.setflags(write=False)
         return cls(
-            states=tuple(states),
-            landings=tuple(landings),
+            support=support,
+            pairs_at=pairs_at,
+            sliding_at=tuple(sliding_at),
             foothold_var=fh_var,
-            foothold_offset=offset,
-            foothold_yaw=yaw,
-            centre_weight=weight,
-            centre_offset=centre_offset,
-            polygon_yaw=polygon_yaw,
-            half_extent=half,
-            extra_instant=np.array(extra_instant, dtype=np.int64),
-            extra_yaw=np.array(extra_yaw, dtype=float),
             variable_landings=tuple(variable_landings),
             kinematic_pairs=pairs,
-            support_foothold=support,
+            weight=weight,
+            closing=tuple(closing),
+            frozen=frozen,
+            terminal_foot=terminal_foot,
             terminal_weight=terminal_weight,
-            terminal_offset=terminal_offset,
-            terminal_yaw=terminal_yaw,
-            terminal_half=terminal_half,
             terminal_capture=bool(pair_partner[N - 1] >= 0),
             terminal_side=0.0 if pair_partner[N - 1] >= 0 else side_of(int(support[N - 1])),
         )

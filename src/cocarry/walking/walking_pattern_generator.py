@@ -17,7 +17,7 @@ from cocarry.walking.qp_solver import QPSolver
 from cocarry.walking.reference_saturation import ReferenceSaturation
 from cocarry.walking.step_timing import StepTiming, TimingPhase, TimingState
 from cocarry.walking.support_phase import FootSide
-from cocarry.walking.support_preview import SupportPreview, previewed_landings
+from cocarry.walking.support_preview import ContactTopology, SupportPreview, previewed_landings
 from cocarry.walking.swing_trajectory import SwingTrajectory
 from cocarry.walking.walking_mpc import MPCSolution, WalkingMPC
 from cocarry.walking.walking_parameters import WalkingParameters
@@ -131,6 +131,7 @@ class WalkingPatternGenerator:
         self._plan_states: tuple[TimingState, ...] = ()
         self._footsteps: tuple[Footstep, ...] = ()
         self._last: MPCSolution | None = None
+        self._topologies: dict[tuple[object, ...], ContactTopology] = {}
         #: Support geometry of the last solve (for inspection and tests).
         self.last_preview: SupportPreview | None = None
         self._last_status = "not solved"
@@ -407,6 +408,7 @@ class WalkingPatternGenerator:
             feet_world,
             yaws.tolist(),
             (float(self.swing_target[0]), float(self.swing_target[1])) if frozen else None,
+            self._topologies,
         )
         # Reference rotated into the world frame with the previewed yaw.
         yaw_k = self.body_yaw + wz * T * np.arange(1, N + 1)

@@ -185,6 +185,8 @@ class WalkingMPC:
         self._Pz_xi = np.vstack([self.Pzu, self._xi_u])
         self._Pz_xi.setflags(write=False)
         self._all_instants = np.arange(N + 1)
+        self._P_state = np.vstack([self.Pzs, self.Pvs])
+        self._P_jerk = np.vstack([self.Pzu, self.Pvu])
         self._hessians: dict[tuple[object, ...], tuple[FloatArray, FloatArray, FloatArray]] = {}
         self._constraints: dict[tuple[object, ...], _ConstraintMatrix] = {}
         self._zmp_patterns: dict[tuple[object, ...], _ZmpPattern] = {}
@@ -611,14 +613,18 @@ class WalkingMPC:
         t2 = time.perf_counter()
         N, m = self.N, qp.n_footsteps
         U = result.x
-        jerk = np.stack([U[:N], U[N : 2 * N]], axis=1)
-        f = np.stack([U[2 * N : 2 * N + m], U[2 * N + m :]], axis=1)
+        jerk = U[: 2 * N].reshape(2, N).T
+        f = U[2 * N :].reshape(2, m).T
         fh_var = preview.foothold_var[2:]
         landing_xy = preview.foothold_offset[2:].copy()
         has_var = fh_var >= 0
         landing_xy[has_var] += f[fh_var[has_var]]
-        zmp = np.stack([self.Pzs @ com_x, self.Pzs @ com_y], axis=1) + self.Pzu @ jerk
-        com_velocity = np.stack([self.Pvs @ com_x, self.Pvs @ com_y], axis=1) + self.Pvu @ jerk
+        # The predicted ZMP and CoM velocity in one product: [Pzs; Pvs] x0 + [Pzu; Pvu] jerk.
+        state = np.empty((3, 2))
+        state[:, 0] = com_x
+        state[:, 1] = com_y
+        predicted = self._P_state @ state + self._P_jerk @ jerk
+        zmp, com_velocity = predicted[:N], predicted[N:]
         if result.success:
             self._previous_jerk = jerk
             first = preview.states[0].step_index + 1

@@ -81,12 +81,13 @@ def test_closed_loop_body_follows_hands_straight_then_turn() -> None:
     err = np.array(errors)
     steady = err[err[:, 0] > 6.0]  # after the start transient
     # Stated bounds (docs/walking.md), with the feed-forward of the hands' velocity: frontal
-    # 12 cm during the turn (measured 10.5 cm; 17.3 cm without the feed-forward); lateral, the
-    # dead-zone plus 5 cm (measured 7.1 cm during the turn; 17.5 cm without); yaw, 0.2 rad.
+    # 12 cm during the turn (measured 6.3 cm; 17.3 cm without the feed-forward); lateral, the
+    # dead-zone plus 5 cm (measured 7.3 cm during the turn; 17.5 cm without); yaw, 0.2 rad
+    # (measured 0.15 rad).
     assert np.abs(steady[:, 1]).max() < 0.12
     assert np.abs(steady[:, 2]).max() < REG.dead_zone_y_m + 0.05
     assert np.abs(steady[:, 3]).max() < 0.2
-    # On the first straight (0.3 m/s): frontal lag within 5 cm (measured 1.8 cm; 16.9 cm
+    # On the first straight (0.3 m/s): frontal lag within 5 cm (measured 2.4 cm; 16.9 cm
     # without the feed-forward), lateral within the dead-zone plus 2 cm.
     straight = err[(err[:, 0] > 4.0) & (err[:, 0] < 7.5)]
     assert np.abs(straight[:, 1]).max() < 0.05

@@ -35,6 +35,12 @@ from cocarry.walking import (
         ("jerk_weight", 0.0),
         ("qp_solver", "cplex"),
         ("landing_freeze_s", 0.7),
+        ("step_corner_cut_m", 0.37),
+        ("step_corner_cut_m", -0.1),
+        ("hip_yaw_inward_max_rad", 0.0),
+        ("hip_yaw_outward_max_rad", -0.5),
+        ("max_angular_acceleration_rad_s2", 0.0),
+        ("first_swing_foot", "both"),
     ],
 )
 def test_invalid_walking_parameter_raises(key, value) -> None:  # type: ignore[no-untyped-def]
@@ -118,3 +124,27 @@ def test_infeasible_qp_is_reported_not_raised() -> None:
         )
         assert not result.success
         assert np.isnan(result.x).all()
+
+
+@pytest.mark.parametrize(("chosen", "swing"), [("left", "left"), ("right", "right")])
+def test_the_first_swing_foot_can_be_chosen(chosen: str, swing: str) -> None:
+    # The turn is to the side of the other foot, which would swing first by default; the
+    # choice overrides it.
+    gen = WalkingPatternGenerator(WalkingParameters(first_swing_foot=chosen))
+    for _ in range(200):
+        state = gen.step((0.1, 0.0, -0.3 if swing == "left" else 0.3))
+        if state.timing_phase == "swing":
+            break
+    lifted = "left" if state.left_foot_pose[2] > 0 else "right"
+    assert state.timing_phase == "swing"
+    assert lifted == swing
+
+
+def test_the_yaw_rate_reference_is_acceleration_limited_and_bounded_by_the_feet() -> None:
+    p = WalkingParameters(max_relative_yaw_rad=0.2, max_angular_acceleration_rad_s2=0.5)
+    gen = WalkingPatternGenerator(p)
+    rates = [gen.step((0.0, 0.0, 10.0)).reference_velocity_local[2] for _ in range(400)]
+    steps = np.diff([0.0, *rates])
+    assert steps.max() <= 0.5 * gen.control_period_s + 1e-12
+    # the feet turn by at most 0.2 rad per 0.8 s step: the body may not turn faster
+    assert max(rates) == pytest.approx(min(p.max_angular_velocity_rad_s, 0.2 / 0.8))

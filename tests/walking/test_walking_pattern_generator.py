@@ -77,6 +77,12 @@ def test_every_footstep_respects_kinematic_polygon_and_yaw_bounds(random_run) ->
         lateral = local_y if name == "left" else -local_y
         assert -p.step_backward_max_m - tol <= local_x <= p.step_forward_max_m + tol
         assert p.step_lateral_min_m - tol <= lateral <= p.step_lateral_max_m + tol
+        # the hexagon's cut corners
+        reach = p.step_lateral_max_m - p.step_corner_cut_m
+        assert local_x + lateral <= p.step_forward_max_m + reach + tol
+        assert -local_x + lateral <= p.step_backward_max_m + reach + tol
+        # the soles apart along the support's y axis, for the landing's relative yaw
+        assert lateral >= p.min_separation_m(foot[3] - support[3]) - tol
         assert abs(foot[3] - support[3]) <= p.max_relative_yaw_rad + tol
 
 

@@ -59,6 +59,7 @@ TRANSITIONS: tuple[tuple[TimingPhase, str, TimingPhase, bool], ...] = (
 _ELAPSED = {(a, e): b for a, e, b, immediate in TRANSITIONS if not immediate}
 _IMMEDIATE = {(a, e): b for a, e, b, immediate in TRANSITIONS if immediate}
 _SWINGS = (TimingPhase.SWING, TimingPhase.CLOSING_SWING)
+_SINGLE_SUPPORT = {FootSide.LEFT: SupportPhase.LEFT, FootSide.RIGHT: SupportPhase.RIGHT}
 
 
 @dataclass(frozen=True)
@@ -104,8 +105,8 @@ class TimingState:
     @property
     def support_phase(self) -> SupportPhase:
         """The support phase of this interval."""
-        if self.is_swing:
-            return SupportPhase(self.support_side.value)
+        if self.phase in _SWINGS:
+            return _SINGLE_SUPPORT[self.support_side]
         return SupportPhase.DOUBLE
 
 

@@ -39,8 +39,9 @@ class BodyFollowsHandsRegulator:
     At rest (the proportional and feed-forward output below ``params.rest_velocity`` on every
     axis) the output is zero and the integral cleared: the generator stands only once every
     reference is below its standing threshold, so the integral alone would otherwise keep the
-    robot stepping in place after any walk. The rest is left only once the output exceeds
-    ``params.resume_velocity`` (hysteresis).
+    robot stepping in place after any walk. The rest is left once the hands move (a
+    feed-forward beyond its dead-zone) or the output exceeds ``params.resume_velocity``
+    (hysteresis for an error hovering at a dead-zone edge).
 
     Feed-forward (``params.feedforward``, on by default; not in the paper): the velocity of the
     desired CoM pose, in the robot frame, through a dead-zone (the noise of the estimate: the
@@ -143,7 +144,12 @@ class BodyFollowsHandsRegulator:
             self.feedforward_local = ff
             vx, vy, wz = vx + ff[0], vy + ff[1], wz + ff[2]
         largest = max(abs(vx), abs(vy), abs(wz))
-        if largest < p.rest_velocity or (self.resting and largest <= p.resume_velocity):
+        # While resting, an error hovering at a dead-zone edge does not restart the legs
+        # (hysteresis), but moving hands (a feed-forward beyond its dead-zone) do at once.
+        hands_still = self.feedforward_local == (0.0, 0.0, 0.0)
+        if largest < p.rest_velocity or (
+            self.resting and hands_still and largest <= p.resume_velocity
+        ):
             # At rest: nothing to follow but the integral, which must not walk alone (the
             # generator stands only once every reference is below its standing threshold, so
             # an integral of a few mm/s kept the robot stepping in place for ever). Once at

@@ -41,8 +41,9 @@ class BodyFollowsHandsParameters(Parameters):
     resume_velocity: float = param(
         0.02,
         "m/s, rad/s",
-        "at rest, the output stays zero until it exceeds this on some axis (hysteresis, so "
-        "that an error hovering at a dead-zone edge does not start and stop the legs)",
+        "at rest with still hands (no feed-forward), the output stays zero until it exceeds "
+        "this on some axis (hysteresis, so that an error hovering at a dead-zone edge does "
+        "not start and stop the legs); moving hands end the rest at once",
         gt=0,
     )
     feedforward: bool = param(

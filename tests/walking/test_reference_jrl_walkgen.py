@@ -80,6 +80,7 @@ def ours() -> tuple[Trajectory, WalkingPatternGenerator]:
 def test_straight_walk_within_the_reference(ours) -> None:  # type: ignore[no-untyped-def]
     traj, gen = ours
     assert gen.failures == 0
+    assert gen.orientation_qp.hip_range_relaxations == 0
     mine = straight_figures(traj, *FIXTURE["windows_s"]["straight"])
     ref = FIXTURE["straight"]
     # Step length within 1 cm, width within 1 cm, ZMP margin no smaller (1 mm of rounding),

@@ -35,6 +35,8 @@ class FootstepOrientationQP:
     def __init__(self, params: WalkingParameters, solver: QPSolver | None = None) -> None:
         self.params = params
         self.solver = solver or make_qp_solver(params.qp_solver, params.qp_iteration_limit)
+        #: Solves in which the hip-yaw rows were dropped (infeasible with them).
+        self.hip_range_relaxations = 0
 
     def solve(
         self,
@@ -98,6 +100,7 @@ class FootstepOrientationQP:
                 rows.append(row)
                 lower.append(-bound - const)
                 upper.append(bound - const)
+        n_core = len(rows)
         if stance_body_yaws is not None:
             # The hip-yaw joint, foot yaw minus body yaw, within its range: for the left leg
             # [-inward, outward], mirrored for the right one.
@@ -126,6 +129,15 @@ class FootstepOrientationQP:
             yaws = ref
         else:
             result = self.solver.solve(np.eye(n_var), -ref, A, lower_bound, upper_bound)
+            if not result.success and len(rows) > n_core:
+                # The body yaw is the integral of the reference, not bound to the feet: when
+                # the feet lag it (footstep feedback, a robot with a narrow hip range), the
+                # hip rows may have no solution with the others. Solved again without them,
+                # counted; the relative yaw and the swing's yaw rate still hold.
+                result = self.solver.solve(
+                    np.eye(n_var), -ref, A[:n_core], lower_bound[:n_core], upper_bound[:n_core]
+                )
+                self.hip_range_relaxations += int(result.success)
             if not result.success:
                 raise SolverFailure(f"footstep orientation QP: {result.status}")
             yaws = result.x

@@ -103,6 +103,15 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
+    if args.episodes is not None or args.population is not None:
+        return _evaluate_population(args)
+    if args.resume or args.engine != "local" or args.workers is not None:
+        print(
+            "cocarry: error: --engine, --workers and --resume evaluate a population: "
+            "give --episodes N (and --population FILE)",
+            file=sys.stderr,
+        )
+        return 2
     import dataclasses
 
     import numpy as np
@@ -141,6 +150,37 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print(
         f"proactive / passive force, per partner: mean {ratio.mean():.2f}, worst {ratio.max():.2f}"
     )
+    return 0
+
+
+def _evaluate_population(args: argparse.Namespace) -> int:
+    from cocarry.evaluation.evaluation_run import EvaluationConfig, evaluate
+
+    out = args.out if args.out is not None else Path("runs") / f"evaluate_{args.split}"
+    config = EvaluationConfig(
+        out=out,
+        episodes=args.episodes if args.episodes is not None else 20,
+        split=args.split,
+        seed=args.seed,
+        followers=tuple(args.followers.split(",")),
+        backend=args.backend,
+        engine=args.engine,
+        workers=args.workers,
+        address=args.address,
+        population_file=args.population,
+        resume=args.resume,
+        quiet=args.quiet,
+        log_level=logging.INFO if args.verbose else logging.ERROR,
+    )
+    result = evaluate(config)
+    print(
+        f"{config.episodes} episodes of the {config.split} split x {len(config.followers)} "
+        f"followers: {result.session_runs} runs now in {result.wall_s:.1f} s"
+    )
+    from cocarry.evaluation.evaluation_report import summary_table
+
+    print(summary_table(result.frame, config.followers))
+    print(f"outputs in {out}/ (episodes.parquet, report.md, figures/, scenarios/)")
     return 0
 
 
@@ -219,6 +259,23 @@ def build_parser() -> argparse.ArgumentParser:
     )
     common(p_eval)
     p_eval.add_argument("--partners", type=int, default=20, help="how many partners (default 20)")
+    pop = p_eval.add_argument_group(
+        "population", "evaluate over drawn episodes (given --episodes or --population)"
+    )
+    pop.add_argument("--population", type=Path, default=None, help="population TOML file")
+    pop.add_argument("--episodes", type=int, default=None, help="how many episodes")
+    pop.add_argument("--split", choices=["train", "test"], default="test", help="default test")
+    pop.add_argument(
+        "--followers",
+        default="passive,proactive,oracle",
+        help="comma-separated follower planners (default passive,proactive,oracle)",
+    )
+    pop.add_argument("--engine", choices=["local", "ray"], default="local", help="default local")
+    pop.add_argument("--address", default=None, help="Ray cluster to join (--engine ray)")
+    pop.add_argument(
+        "--workers", type=int, default=None, help="processes (local) or CPUs (ray); default 1 / all"
+    )
+    pop.add_argument("--resume", action="store_true", help="continue an interrupted evaluation")
     p_eval.set_defaults(func=cmd_evaluate, seed=0)
 
     p_plot = sub.add_parser("plot", help="draw the figures of a saved log")

@@ -32,6 +32,10 @@ class RayEngine:
     name = "ray"
 
     def __init__(self, workers: int | None = None, address: str | None = None) -> None:
+        # Under ``uv run`` Ray would otherwise ship the working directory to every worker and
+        # rebuild an environment there with ``uv run``; the workers use this interpreter's
+        # installed cocarry instead (read by Ray when it is imported).
+        os.environ.setdefault("RAY_ENABLE_UV_RUN_RUNTIME_ENV", "0")
         try:
             import ray
         except ImportError as exc:  # pragma: no cover - ray is a dependency
@@ -46,6 +50,8 @@ class RayEngine:
                 "log_to_driver": False,
             }
             if address is None:
+                # "local": a new Ray of its own, never one already running on this machine.
+                options["address"] = "local"
                 options["num_cpus"] = workers or os.cpu_count() or 1
                 options["object_store_memory"] = LOCAL_OBJECT_STORE_BYTES
             else:

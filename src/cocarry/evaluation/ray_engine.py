@@ -78,7 +78,8 @@ class RayEngine:
             while queue or pending:
                 while queue and len(pending) < window:
                     pending.append(self._remote.remote(queue.pop()))
-                finished, pending = ray.wait(pending, num_returns=1)
+                # A timeout, so that Ctrl-C is seen while every task is still running.
+                finished, pending = ray.wait(pending, num_returns=1, timeout=1.0)
                 for ref in finished:
                     on_row(ray.get(ref))
         except BaseException:

@@ -163,6 +163,49 @@ def room_table(frame: pd.DataFrame, followers: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
+def move_table(frame: pd.DataFrame, comparisons: pd.DataFrame, followers: Sequence[str]) -> str:
+    """Per kind of move: the episodes that contain it, each follower's success rate there and
+    its median reduction over passive."""
+    from cocarry.evaluation.intention_drawer import MOVE_KINDS
+
+    lines = [
+        "| move | episodes | "
+        + " | ".join(f"{n} success / median reduction" for n in followers)
+        + " |",
+        "| --- | --- | " + " | ".join("---" for _ in followers) + " |",
+    ]
+    per_episode = frame.drop_duplicates("episode").set_index("episode")
+    for kind in MOVE_KINDS:
+        column = f"intention.{kind}_s"
+        if column not in per_episode:
+            continue
+        with_move = per_episode.index[pd.to_numeric(per_episode[column]) > 0]
+        if not len(with_move):
+            continue
+        cells = []
+        for name in followers:
+            rows = frame[(frame["follower"] == name) & frame["episode"].isin(with_move)]
+            c = comparisons[
+                (comparisons["follower"] == name) & comparisons["episode"].isin(with_move)
+            ]
+            reduction = c["reduction"].median() if name != "passive" else float("nan")
+            cells.append(f"{rows['success'].astype(bool).mean():.2f} / {_fmt(reduction)}")
+        lines.append(f"| {kind} | {len(with_move)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def sessions_text(sessions: Sequence[dict[str, Any]]) -> str:
+    """One line per session of the evaluation (a resumed one has several)."""
+    lines = []
+    for i, s in enumerate(sessions):
+        lines.append(
+            f"- session {i + 1}: engine {s['engine']}, {s['workers']} workers, {s['runs']} runs "
+            f"in {s['wall_s']:.1f} s wall time, {s['cpu_s']:.1f} CPU-seconds of simulation"
+            f"{'' if s['finished'] else ' (interrupted)'}"
+        )
+    return "\n".join(lines)
+
+
 def failures_list(frame: pd.DataFrame, followers: Sequence[str], limit: int = 10) -> str:
     """The runs that did not succeed, with the command that re-runs each alone."""
     failed = frame[~frame["success"].astype(bool)]
@@ -274,10 +317,10 @@ def write_report(
         f"# Evaluation: {episodes} episodes of the {meta['split']} split",
         "",
         f"Population `{meta['population']}` ({meta['population_file']}), seed {meta['seed']}, "
-        f"backend {meta['backend']}, followers {', '.join(followers)}. Engine {meta['engine']} "
-        f"with {meta['workers']} workers; this session: {meta['session_runs']} runs in "
-        f"{meta['wall_s']:.1f} s wall time, {meta['cpu_s']:.1f} CPU-seconds of simulation "
-        f"(all runs: {meta['total_cpu_s']:.1f} CPU-seconds).",
+        f"backend {meta['backend']}, followers {', '.join(followers)}; all runs together "
+        f"{meta['total_cpu_s']:.1f} CPU-seconds of simulation.",
+        "",
+        sessions_text(meta.get("sessions", [])),
         "",
         "Forces are over the phase where the robot follows. Per episode, every follower runs "
         "the same scenario with the same seed.",
@@ -296,6 +339,12 @@ def write_report(
         "## By room",
         "",
         room_table(frame, followers),
+        "",
+        "## By move",
+        "",
+        "Episodes whose script contains the move (any amount of it).",
+        "",
+        move_table(frame, comparisons, followers),
         "",
         "## Every metric",
         "",

@@ -188,7 +188,8 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
         store.write_manifest({**key, "population_file": population_file, "sessions": sessions})
 
     parquet = config.out / "episodes.parquet"
-    frame = store.consolidate(range(config.episodes), followers, parquet)
+    drawn = {e.index: e.parameters for e in episodes}
+    frame = store.consolidate(range(config.episodes), followers, parquet, drawn)
     meta = {
         "split": config.split,
         "population": population.name,
@@ -201,6 +202,7 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
         "wall_s": wall,
         "cpu_s": cpu[0],
         "total_cpu_s": float(frame["cpu_s"].sum()) if "cpu_s" in frame else 0.0,
+        "sessions": sessions,
     }
     report = write_report(frame, followers, config.out, meta)
     return EvaluationResult(frame, report, parquet, wall, cpu[0], len(tasks))

@@ -203,7 +203,13 @@ def script_statistics(
     speeds = [math.hypot(s.velocity[0], s.velocity[1]) for s in segments]
     rates = [abs(s.velocity[2]) for s in segments]
     moving = [lab for lab in labels if lab.label != "stop"]
+    # Seconds of each kind of move (its stops included), to see which moves a follower fails.
+    per_kind = {
+        f"intention.{kind}_s": float(sum(lab.duration_s for lab in labels if lab.kind == kind))
+        for kind in MOVE_KINDS
+    }
     return {
+        **per_kind,
         "intention.duration_s": float(sum(s.duration_s for s in segments)),
         "intention.segments": float(len(segments)),
         "intention.max_speed_m_s": float(max(speeds)),

@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +22,8 @@ import pandas as pd
 from cocarry.errors import CocarryError
 
 MANIFEST = "evaluation.json"
+#: Row columns that are drawn parameters of the episode.
+PARAMETER_PREFIXES = ("partner.", "object.", "room.", "intention.")
 
 
 def _clean(value: Any) -> Any:
@@ -72,14 +74,30 @@ class ResultStore:
         return rows
 
     def consolidate(
-        self, episodes: Iterable[int], followers: Sequence[str], path: Path
+        self,
+        episodes: Iterable[int],
+        followers: Sequence[str],
+        path: Path,
+        parameters: Mapping[int, Mapping[str, Any]] | None = None,
     ) -> pd.DataFrame:
         """The rows of ``episodes`` x ``followers`` as one table, sorted by episode and the
-        order of ``followers``, written to ``path`` (Parquet)."""
+        order of ``followers``, written to ``path`` (Parquet).
+
+        ``parameters``: the drawn values of each episode, written into its rows in place of
+        the stored ones (the same values, plus any the drawing records since the rows were
+        written; the runs themselves do not depend on them)."""
         wanted = set(episodes)
         order = {name: i for i, name in enumerate(followers)}
         rows = [r for r in self.rows() if r["episode"] in wanted and r["follower"] in order]
         rows.sort(key=lambda r: (r["episode"], order[r["follower"]]))
+        if parameters is not None:
+            rows = [
+                {
+                    **{k: v for k, v in r.items() if not k.startswith(PARAMETER_PREFIXES)},
+                    **parameters[r["episode"]],
+                }
+                for r in rows
+            ]
         frame = pd.DataFrame(rows)
         tmp = path.with_suffix(".tmp")
         frame.to_parquet(tmp, index=False)

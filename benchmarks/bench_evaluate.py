@@ -9,7 +9,8 @@ on each engine; an episode is one run per follower. Engine start-up (the process
 spawn, ``ray.init``) is timed apart: each engine runs one warm-up task per worker first, then
 the timed batch. The rows are checked identical across engines. Besides the wall-clock rate
 the benchmark prints the simulation's CPU time per episode, which a busy machine inflates
-less than wall time.
+less than wall time, and the cores the runs actually got (simulation CPU time / wall time):
+on a machine shared with other jobs, the scaling from 1 to 2 workers is bounded by it.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     tasks = _tasks(episodes, followers)
     print(f"{episodes} episodes x {len(followers)} followers ({len(tasks)} runs), dyad with legs")
     print(f"{'engine':<7} {'workers':>7} {'start-up [s]':>12} {'wall [s]':>9} "
-          f"{'episodes/s':>10} {'CPU s/episode':>13}")  # fmt: skip
+          f"{'episodes/s':>10} {'CPU s/episode':>13} {'cores used':>10}")  # fmt: skip
     results: dict[tuple[str, int], dict[str, Any]] = {}
     for engine_name in ("local", "ray"):
         for workers in (1, 2):
@@ -74,7 +75,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             rate = episodes / r["wall_s"]
             print(
                 f"{engine_name:<7} {workers:>7} {r['startup_s']:>12.1f} {r['wall_s']:>9.1f} "
-                f"{rate:>10.3f} {r['cpu_s'] / episodes:>13.2f}",
+                f"{rate:>10.3f} {r['cpu_s'] / episodes:>13.2f} {r['cpu_s'] / r['wall_s']:>10.2f}",
                 flush=True,
             )
     for engine_name in ("local", "ray"):

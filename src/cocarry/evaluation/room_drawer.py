@@ -247,6 +247,7 @@ def two_door_room(
             "room.door2_width_m": w2,
             "room.door_angle_deg": abs(math.degrees(float(line[2]))),
             "room.curve_radius_m": layout["room.curve_radius_m"],
+            "room.door_gap_m": layout["room.door_gap_m"],
             "room.door_offset_m": 0.5 * (sides[0] - sides[1]),
         },
     )

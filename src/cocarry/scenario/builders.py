@@ -12,12 +12,17 @@ from cocarry.devices.bci_decoder import BciDecoder
 from cocarry.devices.bci_source import BciSource
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.scripted_operator import ScriptedOperator
-from cocarry.devices.scripted_timeline import ScriptedTimeline
+from cocarry.devices.scripted_timeline import ScriptedTimeline, TimelineEvent
+from cocarry.errors import InvalidParameter
+from cocarry.motion_planning.dyad_footprint import DyadFootprint, FootprintParameters
+from cocarry.motion_planning.dyad_path_planner import DyadPathPlanner, NoPathFound
+from cocarry.motion_planning.room_geometry import RoomGeometry
 from cocarry.planning.bci_leader import BciLeader
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.joystick_leader import JoystickLeader
 from cocarry.planning.oracle_follower import OracleFollower
 from cocarry.planning.passive_follower import PassiveFollower
+from cocarry.planning.path_leader import PathLeader
 from cocarry.planning.planner import Planner
 from cocarry.planning.proactive_follower import ProactiveFollower
 from cocarry.planning.sequence_planner import SequencePlanner
@@ -53,6 +58,50 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     raise ValueError(f"unknown follower {kind!r}: one of {', '.join(FOLLOWERS)}")
 
 
+def build_path_leader(scenario: Scenario) -> PathLeader:
+    """The autonomous leader: OMPL's planner for the whole dyad's footprint in the room.
+
+    Raises:
+        InvalidParameter: The scenario has no goal.
+        NoPathFound: The robot leads from the start and there is no path from its pose.
+    """
+    if scenario.goal is None:
+        raise InvalidParameter("goal", None, "a goal region: roles.device = planner leads there")
+    p = scenario.planner
+    lead = p.path_leader
+    # The robot's body is where the walking regulator keeps it, or the rigid offset.
+    back = (
+        scenario.walking.regulator.hands_offset_m
+        if scenario.walking.enabled
+        else scenario.robot.footprint_offset_m
+    )
+    shape = FootprintParameters(
+        table_length_m=scenario.table.length_m,
+        table_width_m=scenario.table.width_m,
+        robot_offset_m=back,
+        robot_radius_m=scenario.robot.footprint_radius_m,
+        partner_offset_m=scenario.human.footprint_offset_m,
+        partner_radius_m=scenario.human.footprint_radius_m,
+        margin_m=lead.margin_m,
+    )
+    x, y, yaw = scenario.robot.initial_pose
+    bare = DyadFootprint(shape, [])
+    room = RoomGeometry.from_segments(
+        [(w.start, w.end, w.thickness) for w in scenario.walls],
+        scenario.goal.min_corner,
+        scenario.goal.max_corner,
+        (x, y),
+        bare.reach_m,
+    )
+    footprint = DyadFootprint(shape, list(room.walls))
+    radius = p.leader.walk_speed / p.leader.turn_rate
+    planner = DyadPathPlanner(lead.motion_planner, footprint, room, radius)
+    leader = PathLeader(p.template, p.leader, lead, planner, scenario.control.period_s)
+    if scenario.roles.initial == "leader" and not leader.plan_from(0.0, (x, y, yaw)):
+        raise NoPathFound(f"scenario {scenario.name!r}: {leader.events[-1][1]}")
+    return leader
+
+
 def build_controller(
     scenario: Scenario,
     intention: IntendedTrajectory | None,
@@ -66,7 +115,9 @@ def build_controller(
         planners[Role.STANDALONE] = SequencePlanner(scenario.roles.sequence, p.template, period)
     else:
         planners[Role.FOLLOWER] = build_follower(scenario, follower or p.follower, intention)
-    if scenario.roles.device != "none":
+    if scenario.roles.device == "planner":
+        planners[Role.LEADER] = build_path_leader(scenario)
+    elif scenario.roles.device != "none":
         if scenario.roles.leader_planner == "bci":
             planners[Role.LEADER] = BciLeader(p.template, p.leader, period)
         else:
@@ -85,6 +136,12 @@ def build_leader_device(
         device = ScriptedTimeline(r.timeline)
     elif r.device == "operator":
         device = ScriptedOperator(r.operator)
+    elif r.device == "planner":
+        if r.initial != "follower":
+            return None
+        # The robot presses its own leadership key when it is to take the lead.
+        t = scenario.planner.path_leader.take_lead_s
+        return ScriptedTimeline((TimelineEvent(t, ("leadership",)), TimelineEvent(t + 0.2, ())))
     else:
         return None
     if r.leader_planner == "bci":

@@ -97,6 +97,8 @@ def check_consistency(s: Scenario, source: str = "<scenario>") -> None:
         _fail(source, "roles.timeline", [], "at least one event when roles.device = 'timeline'")
     if r.device == "operator" and not r.operator:
         _fail(source, "roles.operator", [], "at least one step when roles.device = 'operator'")
+    if r.device == "planner" and s.goal is None:
+        _fail(source, "goal", None, "a goal region when roles.device = 'planner' (it leads there)")
     if r.initial == "leader" and r.device == "none":
         _fail(source, "roles.device", "none", "a leader device when roles.initial = 'leader'")
     for i, door in enumerate(s.doors):

@@ -8,6 +8,7 @@ from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
 from cocarry.parameters import Parameters, param
+from cocarry.planning.path_leader_parameters import PathLeaderParameters
 from cocarry.planning.planner_parameters import (
     FollowerParameters,
     LeaderParameters,
@@ -49,6 +50,9 @@ class PlannerSetup(Parameters):
     template: TemplateParameters = param(TemplateParameters(), "-", "filter (11) and default V")
     proactive: FollowerParameters = param(FollowerParameters(), "-", "thresholds of III.C")
     leader: LeaderParameters = param(LeaderParameters(), "-", "joystick leader amplitudes")
+    path_leader: PathLeaderParameters = param(
+        PathLeaderParameters(), "-", "the autonomous leader (roles.device = planner)"
+    )
 
 
 @dataclass(frozen=True)
@@ -61,8 +65,9 @@ class RoleSetup(Parameters):
     device: str = param(
         "none",
         "-",
-        "leader input: none, a timeline, or a closed-loop operator",
-        choices=["none", "timeline", "operator"],
+        "leader input: none, a timeline, a closed-loop operator, or planner: the robot leads "
+        "on its own along an OMPL path to the goal",
+        choices=["none", "timeline", "operator", "planner"],
     )
     timeline: tuple[TimelineEvent, ...] = param(
         (), "-", "button states over time (device = timeline)"

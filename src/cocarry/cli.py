@@ -67,6 +67,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         out=args.out,
         figures=not args.no_figures,
         progress=_progress(f"{args.scenario}", args.quiet),
+        leader=args.leader,
     )
     s = result.summary
     print(f"{result.scenario.name} (seed {s['seed']}, {s['follower']}, {args.backend})")
@@ -206,6 +207,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_run = sub.add_parser("run", help="run a scenario and write its log, summary and figures")
     common(p_run)
     p_run.add_argument("--follower", choices=FOLLOWERS, default=None, help="follower planner")
+    p_run.add_argument(
+        "--leader",
+        choices=["scenario", "planner"],
+        default="scenario",
+        help="planner: the robot leads on its own along an OMPL path to the goal, taking the "
+        "lead at planner.path_leader.take_lead_s (default: the scenario's leader input)",
+    )
     p_run.set_defaults(func=cmd_run)
 
     p_cmp = sub.add_parser(

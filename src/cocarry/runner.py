@@ -15,6 +15,7 @@ from cocarry import __version__
 from cocarry.analysis.figures import write_figures
 from cocarry.analysis.metrics import summarize
 from cocarry.analysis.run_log import save_log
+from cocarry.scenario.builders import with_leader
 from cocarry.scenario.loader import load_scenario, scenario_path
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.backends import make_simulator
@@ -64,11 +65,13 @@ def run_scenario(
     out: Path | None = None,
     figures: bool = True,
     progress: Callable[[float], Any] | None = None,
+    leader: str = "scenario",
 ) -> RunResult:
     """Run a scenario and write ``log.parquet``, ``summary.json``, ``scenario.toml`` and
-    ``figures/`` into ``out`` (default ``runs/<scenario>``)."""
+    ``figures/`` into ``out`` (default ``runs/<scenario>``); ``leader = "planner"`` replaces the
+    scenario's leader input by the autonomous leader."""
     source = scenario_path(name_or_path)
-    scenario = load_scenario(source)
+    scenario = with_leader(load_scenario(source), leader)
     result = simulate(scenario, seed, follower, backend, progress)
     folder = out if out is not None else Path("runs") / scenario.name
     folder.mkdir(parents=True, exist_ok=True)

@@ -39,10 +39,26 @@ class NoPathFound(CocarryError):
 class MotionPlannerParameters(Parameters):
     """OMPL set-up of the autonomous leader."""
 
-    time_budget_s: float = param(2.0, "s", "wall-clock time RRT-Connect may take", gt=0.0, le=60.0)
-    simplify_s: float = param(0.5, "s", "wall-clock time of the path simplifier", ge=0.0, le=30.0)
+    iterations: int = param(
+        30_000,
+        "-",
+        "RRT-Connect iterations (the budget that keeps a plan deterministic)",
+        ge=1,
+        le=10_000_000,
+    )
+    time_budget_s: float = param(
+        10.0,
+        "s",
+        "wall-clock safety limit; hit before the iterations, the plan may depend on the machine",
+        gt=0.0,
+        le=600.0,
+    )
+    simplify: bool = param(True, "-", "shorten the path with OMPL's vertex reduction")
+    simplify_rounds: int = param(
+        5, "-", "rounds of OMPL's reduceVertices (each as many tries as the path has states)", ge=1
+    )
     sample_spacing_m: float = param(
-        0.03, "m", "spacing of the path's samples (and of OMPL's validity checks)", gt=0.0, le=0.5
+        0.05, "m", "spacing of the path's samples (and of OMPL's validity checks)", gt=0.0, le=0.5
     )
     goal_margin_m: float = param(
         0.1, "m", "distance the table keeps inside the goal box's edges", ge=0.0, le=2.0
@@ -78,6 +94,8 @@ class DyadPathPlanner:
         self.planner_name = "RRTConnect"
         #: Wall-clock seconds of every plan so far (a benchmark reads them).
         self.plan_times_s: list[float] = []
+        #: CPU seconds of every plan (robust to a busy machine).
+        self.plan_cpu_times_s: list[float] = []
         self._goal_poses = self._candidate_goals()
 
     def _table_in_goal(self, x: float, y: float, yaw: float) -> bool:
@@ -171,18 +189,43 @@ class DyadPathPlanner:
             goals.addState(g)
         setup.setGoal(goals)
         setup.setPlanner(og.RRTConnect(info))
+        count = [0]
+
+        def out_of_iterations() -> bool:
+            count[0] += 1
+            return count[0] > p.iterations
+
+        # An iteration budget, not a time budget, so that the same seed gives the same path on
+        # any machine; the wall-clock limit only guards against a pathological problem.
+        ptc = ob.plannerOrTerminationCondition(
+            ob.PlannerTerminationCondition(out_of_iterations),
+            ob.timedPlannerTerminationCondition(p.time_budget_s),
+        )
         began = time.perf_counter()
-        status = setup.solve(p.time_budget_s)
+        began_cpu = time.process_time()
+        status = setup.solve(ptc)
         solved = bool(status) and setup.haveExactSolutionPath()
-        if solved and p.simplify_s > 0.0:
-            setup.simplifySolution(p.simplify_s)
+        if not solved and count[0] <= p.iterations:
+            log.warning(
+                "the planner stopped at its wall-clock limit (%.1f s) after %d iterations",
+                p.time_budget_s,
+                count[0],
+            )
+        if solved and p.simplify:
+            # A bounded number of vertex reductions (deterministic), not a time budget.
+            path = setup.getSolutionPath()
+            simplifier = og.PathSimplifier(info)
+            for _ in range(p.simplify_rounds):
+                if not simplifier.reduceVertices(path, 0, 0, 0.33):
+                    break
         elapsed = time.perf_counter() - began
+        self.plan_cpu_times_s.append(time.process_time() - began_cpu)
         self.plan_times_s.append(elapsed)
         if not solved:
             raise NoPathFound(
                 f"OMPL {self.planner_name} found no collision-free path for the dyad from "
                 f"({sx:.2f}, {sy:.2f}, {math.degrees(syaw):.0f} deg) to the goal box "
-                f"{self.room.goal_min} - {self.room.goal_max} in {p.time_budget_s} s"
+                f"{self.room.goal_min} - {self.room.goal_max} in {count[0]} iterations"
             )
         path = setup.getSolutionPath()
         length = path.length()

@@ -43,9 +43,13 @@ class RoomGeometry:
         goal_min: tuple[float, float],
         goal_max: tuple[float, float],
         start: tuple[float, float],
-        reach_m: float,
+        pad_m: float = 0.3,
     ) -> RoomGeometry:
-        """Walls from segments; bounds: walls, goal and start, grown by the dyad's reach."""
+        """Walls from segments; bounds of X: walls, goal and start, grown by ``pad_m``.
+
+        X (the robot's hands) stays within the walls' extent except through a door into an
+        open goal area, which the goal box covers: a wider region would only spend samples.
+        """
         if not (goal_min[0] < goal_max[0] and goal_min[1] < goal_max[1]):
             raise InvalidParameter("goal", [goal_min, goal_max], "min_corner < max_corner")
         polygons = []
@@ -55,7 +59,7 @@ class RoomGeometry:
             polygons.append(LineString([a, b]).buffer(0.5 * thickness, cap_style="flat"))
             xs += [a[0], b[0]]
             ys += [a[1], b[1]]
-        pad = reach_m + 0.5
+        pad = pad_m
         # Bounded: past the walls' extent the planner cannot gain anything but wasted samples.
         lo = (min(xs) - pad, min(ys) - pad)
         hi = (max(xs) + pad, max(ys) + pad)

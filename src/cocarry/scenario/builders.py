@@ -6,6 +6,8 @@ input device and the partner's intention here, so they are identical across host
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from cocarry.devices.bci_decoder import BciDecoder
@@ -31,6 +33,27 @@ from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_manager import RoleManager
 from cocarry.simulation.human.intention_script import IntentionScript
+
+LEADERS = ("scenario", "planner")
+
+
+def with_leader(scenario: Scenario, leader: str) -> Scenario:
+    """The scenario with its leader input replaced: ``planner`` makes the robot lead on its own
+    (roles.device = planner, taking the lead at planner.path_leader.take_lead_s when it starts
+    as a follower); ``scenario`` keeps the scenario's own.
+
+    Raises:
+        InvalidParameter: Unknown leader.
+    """
+    if leader not in LEADERS:
+        raise InvalidParameter("--leader", leader, "one of " + ", ".join(LEADERS))
+    if leader == "scenario":
+        return scenario
+    if scenario.goal is None:
+        raise InvalidParameter("goal", None, "a goal region: the planner leader leads there")
+    return dataclasses.replace(
+        scenario, roles=dataclasses.replace(scenario.roles, device="planner")
+    )
 
 
 def initial_pose(scenario: Scenario) -> np.ndarray:
@@ -85,13 +108,11 @@ def build_path_leader(scenario: Scenario) -> PathLeader:
         margin_m=lead.margin_m,
     )
     x, y, yaw = scenario.robot.initial_pose
-    bare = DyadFootprint(shape, [])
     room = RoomGeometry.from_segments(
         [(w.start, w.end, w.thickness) for w in scenario.walls],
         scenario.goal.min_corner,
         scenario.goal.max_corner,
         (x, y),
-        bare.reach_m,
     )
     footprint = DyadFootprint(shape, list(room.walls))
     radius = p.leader.walk_speed / p.leader.turn_rate

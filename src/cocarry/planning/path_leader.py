@@ -141,7 +141,7 @@ class PathLeader(JoystickLeader):
         sign = path.frontal[max(a, b - 1)] or 1.0
         # Past the leg's end along its direction of motion (less the filter's lag, at a cusp).
         ahead = sign * ((x - ex) * math.cos(eyaw) + (y - ey) * math.sin(eyaw))
-        lag = p.lead_m if self._leg + 1 < len(self._legs) else 0.0
+        lag = p.lead_s * self.params.walk_speed if self._leg + 1 < len(self._legs) else 0.0
         if math.hypot(ex - x, ey - y) < p.goal_tolerance_m or i >= b or ahead > -lag:
             if self._leg + 1 < len(self._legs):
                 self._leg += 1
@@ -151,32 +151,33 @@ class PathLeader(JoystickLeader):
             self._event(time_s, "end of the path reached")
             return frozenset()
         lateral, heading = path.error(i, x, y, yaw)
-        if abs(lateral) > p.replan_distance_m or abs(heading) > math.radians(p.replan_heading_deg):
+        if abs(lateral) > p.path_tolerance_m or abs(heading) > math.radians(p.path_tolerance_deg):
             # Xd itself left the path (the filter's lag on a short stretch): plan again.
             return self._replan(time_s, (x, y, yaw), f"Xd off the path by {lateral:+.2f} m")
         frontal = int(path.frontal[i]) or int(path.frontal[max(a, i - 1)]) or 1
         spacing = self.motion_planner.params.sample_spacing_m
         # Feed-forward: the stretch the filter (11) will be in once V has risen, a little ahead.
-        j = min(b, i + max(1, round(p.lead_m / spacing)))
-        arc = int(path.angular[j])
-        # Feedback: on a straight stretch, the pure-pursuit arc through the look-ahead point,
-        # in the frame of X, when it asks for more than a fraction of the d-pad arc's curvature.
-        if arc == 0:
-            k = min(b, i + max(1, round(p.lookahead_m / spacing)))
-            dx, dy = path.poses[k, 0] - x, path.poses[k, 1] - y
-            c, s = math.cos(yaw), math.sin(yaw)
-            lx, ly = c * dx + s * dy, -s * dx + c * dy
-            d2 = lx * lx + ly * ly
-            asked = frontal * 2.0 * ly / d2 * self._radius if d2 > 1e-9 else 0.0
-            on, off = p.arc_threshold, 0.5 * p.arc_threshold
-            # Hysteresis: a correction lasts until the ask falls below half the threshold.
-            if self._arc != 0 and asked * self._arc > off:
-                arc = self._arc
-            elif abs(asked) > on:
-                arc = int(np.sign(asked))
-            self._arc = arc
+        j = min(b, i + max(1, round(p.lead_s * self.params.walk_speed / spacing)))
+        planned = int(path.angular[j])
+        # Feedback: the pure-pursuit arc through the look-ahead point, in the frame of Xd,
+        # as a multiple of the d-pad arc's curvature 1/r.
+        k = min(b, i + max(1, round(p.lookahead_m / spacing)))
+        dx, dy = path.poses[k, 0] - x, path.poses[k, 1] - y
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        d2 = lx * lx + ly * ly
+        asked = frontal * 2.0 * ly / d2 * self._radius if d2 > 1e-9 else 0.0
+        # The planned stretch biases the choice: on an arc, keep turning unless the pursuit
+        # asks for less than half of it; on a straight stretch, turn only past the threshold;
+        # a correction lasts until the ask falls below half the threshold (hysteresis).
+        on, off = p.arc_threshold, 0.5 * p.arc_threshold
+        if planned != 0:
+            arc = planned if asked * planned > 0.5 else 0
+        elif self._arc != 0 and asked * self._arc > off:
+            arc = self._arc
         else:
-            self._arc = 0
+            arc = int(np.sign(asked)) if abs(asked) > on else 0
+        self._arc = arc
         return _BUTTONS[(frontal, arc)]
 
     def _replan(

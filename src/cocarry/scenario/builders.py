@@ -115,9 +115,10 @@ def build_path_leader(scenario: Scenario) -> PathLeader:
         (x, y),
     )
     footprint = DyadFootprint(shape, list(room.walls))
-    radius = p.leader.walk_speed / p.leader.turn_rate
+    amplitudes = lead.amplitudes
+    radius = amplitudes.walk_speed / amplitudes.turn_rate
     planner = DyadPathPlanner(lead.motion_planner, footprint, room, radius)
-    leader = PathLeader(p.template, p.leader, lead, planner, scenario.control.period_s)
+    leader = PathLeader(p.template, amplitudes, lead, planner, scenario.control.period_s)
     if scenario.roles.initial == "leader" and not leader.plan_from(0.0, (x, y, yaw)):
         raise NoPathFound(f"scenario {scenario.name!r}: {leader.events[-1][1]}")
     return leader

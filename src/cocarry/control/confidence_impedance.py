@@ -1,0 +1,209 @@
+"""Variable impedance: K and B of (3) scheduled by the follower's confidence (beyond the paper).
+
+The paper's gains are constant (Table II). Here, while a template planner holds a motion
+primitive and the object moves as its template V says, the robot is confident in the
+partner's intention: it lowers B (and K) on the axes of that motion, so the partner needs less
+force to carry the table along it. When the primitive changes (a new, uncertain guess) the
+confidence restarts from zero; when the planner goes to Stop the damping is raised for a while
+so that the dyad stops firmly. Every rise of K is paid from an :class:`EnergyTank`, so the
+schedule never makes the robot inject energy beyond the tank's bound.
+
+The law (3) is diagonal in the world frame; the frontal and lateral confidence therefore set
+one scale for x and y together (the larger of the two: Walk and Side never run together),
+and the angular confidence the yaw axis. z keeps its constant gains.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.admittance_gains import AdmittanceGains
+from cocarry.control.energy_tank import EnergyTank, EnergyTankParameters
+from cocarry.control.variable_admittance_law import VariableAdmittanceLaw
+from cocarry.parameters import Parameters, param
+from cocarry.planning.primitive import Primitive
+
+Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class VariableImpedanceParameters(Parameters):
+    """The confidence schedule of K and B, and its energy tank."""
+
+    enabled: bool = param(False, "-", "schedule K and B (false: the paper's constant Table II)")
+    damping_confident: float = param(
+        0.45, "-", "B at full confidence, as a fraction of Table II's", gt=0.05, le=1.0
+    )
+    stiffness_confident: float = param(
+        0.5, "-", "K at full confidence, as a fraction of Table II's", ge=0.0, le=1.0
+    )
+    damping_stopping: float = param(
+        1.3, "-", "B while stopping, as a fraction of Table II's", ge=1.0, le=5.0
+    )
+    stopping_s: float = param(1.0, "s", "how long after entering Stop B stays raised", ge=0.0)
+    confidence_rise_s: float = param(
+        0.6, "s", "time constant with which the confidence grows", gt=0.0, le=10.0
+    )
+    agreement_floor: float = param(
+        0.5,
+        "-",
+        "ratio of measured velocity to V below which there is no confidence",
+        ge=0.0,
+        lt=1.0,
+    )
+    tank: EnergyTankParameters = param(EnergyTankParameters(), "-", "the passivity tank")
+
+
+@dataclass(slots=True)
+class ImpedanceSample:
+    """One tick of the schedule, for tests and plots."""
+
+    time_s: float
+    confidence_xy: float
+    confidence_yaw: float
+    stiffness: Vector
+    damping: Vector
+    tank_j: float
+    storage_j: float
+    port_work_j: float
+
+
+class ConfidenceImpedance:
+    """Sets the gains of a :class:`VariableAdmittanceLaw` every tick.
+
+    Args:
+        params: The schedule and the tank.
+        gains: The nominal (Table II) gains.
+        period_s: Control period [s].
+    """
+
+    def __init__(
+        self, params: VariableImpedanceParameters, gains: AdmittanceGains, period_s: float
+    ) -> None:
+        self.params = params
+        self.nominal_k = gains.stiffness.copy()
+        self.nominal_b = gains.damping.copy()
+        self.period_s = period_s
+        self.law = VariableAdmittanceLaw(gains, period_s)
+        self.tank = EnergyTank(params.tank)
+        self.confidence = np.zeros(2)  # translation (x, y together), yaw
+        self._primitive: Primitive | None = None
+        self._stop_entered_s = -math.inf
+        self._rise = -math.expm1(-period_s / params.confidence_rise_s)
+        self._last_error = np.zeros(4)
+        self._last_error_rate = np.zeros(4)
+        self._last_force = np.zeros(4)
+        self._have_last = False
+        #: Energy the feedback part of the robot's force gave the object, relative to Xd [J].
+        self.port_work_j = 0.0
+        self.storage0_j: float | None = None
+        self.trace: deque[ImpedanceSample] = deque(maxlen=200_000)
+
+    def storage(self, error: Vector) -> float:
+        """S = 1/2 sum K e^2 over the scheduled axes, [J]."""
+        e = np.asarray(error, dtype=float)
+        return float(0.5 * np.sum(self.law.stiffness * e * e))
+
+    @property
+    def bound_j(self) -> float:
+        """The most energy the scheduled feedback may give the object: S(0) + T(0)."""
+        s0 = 0.0 if self.storage0_j is None else self.storage0_j
+        return s0 + self.params.tank.initial_j
+
+    def _target_confidence(
+        self, primitive: Primitive | None, template: Vector, yaw: float, velocity: Vector
+    ) -> Vector:
+        if primitive is None or primitive == Primitive.STOP:
+            return np.zeros(2)
+        c, s = math.cos(yaw), math.sin(yaw)
+        vx, vy, _, w = velocity.tolist()
+        measured = (c * vx + s * vy, -s * vx + c * vy, w)
+        floor = self.params.agreement_floor
+        agreement = []
+        for i in range(3):
+            v = float(template[i])
+            if abs(v) < 1e-6:
+                agreement.append(0.0)
+                continue
+            ratio = measured[i] / v
+            agreement.append(min(1.0, max(0.0, (ratio - floor) / (1.0 - floor))))
+        return np.array([max(agreement[0], agreement[1]), agreement[2]])
+
+    def update(
+        self,
+        time_s: float,
+        primitive: Primitive | None,
+        template: Vector,
+        position: Vector,
+        velocity: Vector,
+        desired_position: Vector,
+        desired_velocity: Vector,
+        force: Vector,
+        feedforward: Vector,
+    ) -> None:
+        """Choose K and B for the next step of the law.
+
+        Args:
+            time_s: Controller time [s].
+            primitive: The planner's primitive (None: not a template planner: nominal gains).
+            template: Its template V (frontal, lateral, angular).
+            position: X now; velocity: dX now (world).
+            desired_position: Xd for the step; desired_velocity: dXd.
+            force: F measured (the robot's force on the object) [N], [N.m].
+            feedforward: The feed-forward part M (ddXd - G) of F in (6) [N].
+        """
+        p = self.params
+        dt = self.period_s
+        error = np.asarray(position, dtype=float) - np.asarray(desired_position, dtype=float)
+        error[3] = math.atan2(math.sin(error[3]), math.cos(error[3]))
+        rate = np.asarray(velocity, dtype=float) - np.asarray(desired_velocity, dtype=float)
+        port_force = np.asarray(force, dtype=float) - np.asarray(feedforward, dtype=float)
+        if self._have_last:
+            # What the damping dissipated and the port received over the last tick.
+            mean_rate = 0.5 * (rate + self._last_error_rate)
+            dissipated = float(np.sum(self.law.damping * mean_rate * mean_rate)) * dt
+            self.tank.charge(dissipated)
+            mean_force = 0.5 * (port_force + self._last_force)
+            self.port_work_j += float(np.sum(mean_force * mean_rate)) * dt
+        else:
+            self.storage0_j = self.storage(error)
+        if primitive != self._primitive:
+            if primitive == Primitive.STOP:
+                self._stop_entered_s = time_s
+            self.confidence[:] = 0.0  # a new guess: not trusted yet
+            self._primitive = primitive
+        target = self._target_confidence(primitive, template, float(position[3]), velocity)
+        self.confidence += self._rise * (target - self.confidence)
+        k = self.nominal_k.copy()
+        b = self.nominal_b.copy()
+        for axes, conf in (((0, 1), self.confidence[0]), ((3,), self.confidence[1])):
+            for i in axes:
+                b[i] *= 1.0 - (1.0 - p.damping_confident) * conf
+                k[i] *= 1.0 - (1.0 - p.stiffness_confident) * conf
+        if primitive == Primitive.STOP and time_s - self._stop_entered_s < p.stopping_s:
+            b[[0, 1, 3]] = self.nominal_b[[0, 1, 3]] * p.damping_stopping
+        if primitive is None:
+            k, b = self.nominal_k.copy(), self.nominal_b.copy()
+        k = self.tank.limit_stiffness(self.law.stiffness, k, error)
+        self.law.set_gains(k, b)
+        self._last_error = error
+        self._last_error_rate = rate
+        self._last_force = port_force
+        self._have_last = True
+        self.trace.append(
+            ImpedanceSample(
+                time_s,
+                float(self.confidence[0]),
+                float(self.confidence[1]),
+                k,
+                b,
+                self.tank.energy_j,
+                self.storage(error),
+                self.port_work_j,
+            )
+        )

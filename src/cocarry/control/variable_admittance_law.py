@@ -1,0 +1,54 @@
+"""The admittance law (3)-(4) with gains that may change at every tick (beyond the paper).
+
+The paper's K and B are constant (Table II). This law is the same per-axis rule, exactly
+discretised over a period for held inputs, whose K and B are set before each step by a gain
+schedule (:class:`cocarry.control.confidence_impedance.ConfidenceImpedance`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.admittance_gains import AdmittanceGains
+from cocarry.control.admittance_law import AdmittanceLaw
+from cocarry.errors import InvalidParameter
+
+Vector = NDArray[np.float64]
+
+
+class VariableAdmittanceLaw(AdmittanceLaw):
+    """:class:`AdmittanceLaw` with :meth:`set_gains`; starts from ``gains``."""
+
+    def __init__(self, gains: AdmittanceGains, period_s: float) -> None:
+        super().__init__(gains, period_s)
+        self.stiffness = gains.stiffness.copy()
+        self.damping = gains.damping.copy()
+
+    def set_gains(self, stiffness: Vector, damping: Vector) -> None:
+        """K and B per axis (x, y, z, yaw) for the next steps.
+
+        Raises:
+            InvalidParameter: A gain is not finite, K < 0 or B <= 0.
+        """
+        k = np.asarray(stiffness, dtype=float)
+        b = np.asarray(damping, dtype=float)
+        if k.shape != (4,) or b.shape != (4,) or not (np.all(np.isfinite(k)) and np.all(np.isfinite(b))):
+            raise InvalidParameter("gains", [k.tolist(), b.tolist()], "4 finite K and 4 finite B")
+        if np.any(k < 0.0) or np.any(b <= 0.0):
+            raise InvalidParameter("gains", [k.tolist(), b.tolist()], "K >= 0 and B > 0")
+        self.stiffness, self.damping = k.copy(), b.copy()
+        self._k, self._b = k, b
+        rate = k / b
+        with np.errstate(divide="ignore", invalid="ignore"):
+            phi = np.where(rate > 0.0, -np.expm1(-rate * self.period_s) / rate, self.period_s)
+        self._gain_per_step = phi / b
+        self._inverse_k = np.where(k > 0.0, 1.0 / np.where(k > 0.0, k, 1.0), 0.0)
+        self._no_k = (k <= 0.0).astype(float)
+        self._inverse_b = 1.0 / b
+        self._k_list = k.tolist()
+        self._b_list = b.tolist()
+        self._gain_list = self._gain_per_step.tolist()
+        self._ib_list = self._inverse_b.tolist()
+        self._ik_list = self._inverse_k.tolist()
+        self._nk_list = self._no_k.tolist()

@@ -136,7 +136,8 @@ def main(argv: list[str] | None = None) -> dict:
     print(
         f"plan time over {int(times['plans'])} random starts ({int(times['found'])} found): "
         f"wall median {times['wall_median_s'] * 1e3:.0f} ms, "
-        f"p99 {times['wall_p99_s'] * 1e3:.0f} ms; CPU median {times['cpu_median_s'] * 1e3:.0f} ms, p99 {times['cpu_p99_s'] * 1e3:.0f} ms"
+        f"p99 {times['wall_p99_s'] * 1e3:.0f} ms; "
+        f"CPU median {times['cpu_median_s'] * 1e3:.0f} ms, p99 {times['cpu_p99_s'] * 1e3:.0f} ms"
     )
     return report
 

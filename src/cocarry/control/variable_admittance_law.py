@@ -33,7 +33,8 @@ class VariableAdmittanceLaw(AdmittanceLaw):
         """
         k = np.asarray(stiffness, dtype=float)
         b = np.asarray(damping, dtype=float)
-        if k.shape != (4,) or b.shape != (4,) or not (np.all(np.isfinite(k)) and np.all(np.isfinite(b))):
+        finite = bool(np.all(np.isfinite(k)) and np.all(np.isfinite(b)))
+        if k.shape != (4,) or b.shape != (4,) or not finite:
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "4 finite K and 4 finite B")
         if np.any(k < 0.0) or np.any(b <= 0.0):
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "K >= 0 and B > 0")

@@ -10,6 +10,7 @@ import dataclasses
 
 import numpy as np
 
+from cocarry.control.confidence_impedance import ConfidenceImpedance
 from cocarry.devices.bci_decoder import BciDecoder
 from cocarry.devices.bci_source import BciSource
 from cocarry.devices.input_device import InputDevice
@@ -145,7 +146,11 @@ def build_controller(
         else:
             planners[Role.LEADER] = JoystickLeader(p.template, p.leader, period)
     roles = RoleManager(planners, Role(scenario.roles.initial))
-    return CarryController(scenario.control, roles, initial_pose(scenario))
+    schedule = None
+    if scenario.variable_impedance.enabled:
+        c = scenario.control
+        schedule = ConfidenceImpedance(scenario.variable_impedance, c.gains, c.period_s)
+    return CarryController(scenario.control, roles, initial_pose(scenario), schedule)
 
 
 def build_leader_device(

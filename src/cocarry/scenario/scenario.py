@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cocarry.control.confidence_impedance import VariableImpedanceParameters
 from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
@@ -100,6 +101,11 @@ class Scenario(Parameters):
         le=60.0,
     )
     control: ControlParameters = param(ControlParameters(), "-", "the robot's control scheme")
+    variable_impedance: VariableImpedanceParameters = param(
+        VariableImpedanceParameters(),
+        "-",
+        "beyond the paper: K and B scheduled by the follower's confidence, with an energy tank",
+    )
     planner: PlannerSetup = param(PlannerSetup(), "-", "planners")
     roles: RoleSetup = param(RoleSetup(), "-", "roles and leader input")
     table: TableParameters = param(TableParameters(), "-", "the carried table")

@@ -15,6 +15,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cocarry.control.admittance_law import AdmittanceLaw
+from cocarry.control.axes import GRAVITY
+from cocarry.control.confidence_impedance import ConfidenceImpedance
 from cocarry.control.mass_estimator import MassEstimator
 from cocarry.devices.joystick_state import RELEASED, JoystickState
 from cocarry.errors import InvalidParameter
@@ -53,15 +55,28 @@ class CarryController:
         params: Rate, gains, sharing, start-up window.
         roles: The planners per role and the initial role.
         initial_pose: X at start-up (x, y, z, yaw), where the hands hold the object.
+        gain_schedule: Beyond the paper: K and B scheduled by the follower's confidence, with
+            an energy tank; None (default): the paper's constant gains.
     """
 
-    def __init__(self, params: ControlParameters, roles: RoleManager, initial_pose: Vector) -> None:
+    def __init__(
+        self,
+        params: ControlParameters,
+        roles: RoleManager,
+        initial_pose: Vector,
+        gain_schedule: ConfidenceImpedance | None = None,
+    ) -> None:
         pose = np.asarray(initial_pose, dtype=float)
         if pose.shape != (4,) or not np.all(np.isfinite(pose)):
             raise InvalidParameter("initial_pose", list(np.ravel(pose)), "4 finite values")
         self.params = params
         self.roles = roles
-        self.law = AdmittanceLaw(params.gains, params.period_s)
+        self.gain_schedule = gain_schedule
+        self.law = (
+            AdmittanceLaw(params.gains, params.period_s)
+            if gain_schedule is None
+            else gain_schedule.law
+        )
         self.initial_pose = pose
         self.mass_estimator = MassEstimator()
         self.mass_estimate_kg = math.nan
@@ -144,6 +159,18 @@ class CarryController:
         planned = planner.step(observation)
         self._desired = planned.trajectory
         d = planned.trajectory
+        if self.gain_schedule is not None:
+            self.gain_schedule.update(
+                time_s,
+                planned.primitive,
+                planned.template,
+                s.position,
+                s.velocity,
+                d.position,
+                d.velocity,
+                force,
+                self.law.mass * (d.acceleration - GRAVITY),
+            )
         self.law.step(force, d.position, d.velocity, d.acceleration)
         return self._output(force, planned.primitive, planned.template, planner.name)
 

@@ -1,0 +1,92 @@
+"""Benchmark of the variable impedance (issue 14): partner force and the energy bound.
+
+Run: ``uv run python benchmarks/bench_variable_impedance.py`` (``--episodes N``).
+
+On the population's test split (cocarry.evaluation, seed 0), the proactive follower runs each
+episode twice, with the paper's constant gains and with the confidence schedule and its
+energy tank. It reports the mean |Fh| the partner applies (while the controller runs), the
+robot's frontal force RMS, success, and for the scheduled runs the tank's lowest level and
+the largest excess of W + S + T over the bound S(0) + T(0) (W the energy the scheduled
+feedback gave the object, S the admittance's storage, T the tank): the bound holds if it is
+<= 0 up to the discretisation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import logging
+
+import numpy as np
+
+from cocarry.analysis.metrics import summarize
+from cocarry.evaluation import draw_episodes, load_population
+from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
+
+
+def run_episode(scenario, scheduled: bool) -> dict[str, float]:
+    if scheduled:
+        vi = dataclasses.replace(scenario.variable_impedance, enabled=True)
+        scenario = dataclasses.replace(scenario, variable_impedance=vi)
+    sim = DyadSimulator(scenario, follower="proactive")
+    sim.run()
+    frame = sim.frame()
+    summary = summarize(frame, scenario.control.period_s)
+    running = frame["running"].to_numpy() > 0
+    fh = np.hypot(frame["Fh_x"].to_numpy(), frame["Fh_y"].to_numpy())[running]
+    out = {
+        "success": float(summary["success"]),
+        "partner_force_mean_N": float(np.mean(fh)),
+        "robot_force_frontal_rms_N": float(summary["robot_force_frontal_rms_N"] or 0.0),
+    }
+    schedule = sim.controller.gain_schedule
+    if schedule is not None:
+        trace = list(schedule.trace)
+        tank = np.array([s.tank_j for s in trace])
+        total = np.array([s.port_work_j + s.storage_j + s.tank_j for s in trace])
+        out["tank_min_J"] = float(tank.min())
+        out["bound_excess_J"] = float(np.max(total) - schedule.bound_j)
+    return out
+
+
+def main(argv: list[str] | None = None) -> dict:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=20, help="test-split episodes")
+    args = parser.parse_args(argv)
+    logging.disable(logging.WARNING)
+    episodes = draw_episodes(load_population(None), "test", args.episodes, seed=0)
+    rows = []
+    print(" episode | constant: ok F_partner | scheduled: ok F_partner tank_min excess")
+    for episode in episodes:
+        a = run_episode(episode.scenario, False)
+        b = run_episode(episode.scenario, True)
+        rows.append((a, b))
+        print(
+            f" {episode.index:7d} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"
+            f" {b['success']:4.0f} {b['partner_force_mean_N']:9.2f} {b['tank_min_J']:8.3f}"
+            f" {b['bound_excess_J']:+.2e}"
+        )
+    fa = np.array([a["partner_force_mean_N"] for a, _ in rows])
+    fb = np.array([b["partner_force_mean_N"] for _, b in rows])
+    report = {
+        "episodes": len(rows),
+        "partner_force_constant_N": float(fa.mean()),
+        "partner_force_scheduled_N": float(fb.mean()),
+        "lower_in": int(np.sum(fb < fa)),
+        "success_constant": float(np.mean([a["success"] for a, _ in rows])),
+        "success_scheduled": float(np.mean([b["success"] for _, b in rows])),
+        "tank_min_J": float(min(b["tank_min_J"] for _, b in rows)),
+        "bound_excess_max_J": float(max(b["bound_excess_J"] for _, b in rows)),
+    }
+    print(
+        f"mean partner force: constant {report['partner_force_constant_N']:.2f} N, scheduled "
+        f"{report['partner_force_scheduled_N']:.2f} N (lower in {report['lower_in']}/"
+        f"{len(rows)}); success {report['success_constant']:.2f} vs "
+        f"{report['success_scheduled']:.2f}; tank min {report['tank_min_J']:.3f} J; "
+        f"largest excess over the bound {report['bound_excess_max_J']:+.2e} J"
+    )
+    return report
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,121 @@
+"""Variable impedance: the energy tank never goes negative and bounds the energy the robot gives."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from cocarry.control.admittance_gains import AdmittanceGains
+from cocarry.control.admittance_law import AdmittanceLaw
+from cocarry.control.confidence_impedance import ConfidenceImpedance, VariableImpedanceParameters
+from cocarry.control.energy_tank import EnergyTank, EnergyTankParameters
+from cocarry.control.variable_admittance_law import VariableAdmittanceLaw
+from cocarry.errors import InvalidParameter
+from cocarry.planning.primitive import Primitive
+from cocarry.scenario import load_scenario
+from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
+from cocarry.simulation.human.partner_population import PartnerPopulation
+
+PERIOD = 0.005
+
+
+def _check(schedule, tolerance=1e-6):
+    trace = list(schedule.trace)
+    tank = np.array([s.tank_j for s in trace])
+    total = np.array([s.port_work_j + s.storage_j + s.tank_j for s in trace])
+    assert tank.min() >= schedule.params.tank.floor_j - 1e-12
+    # W + S + T never exceeds S(0) + T(0): the schedule gives no energy of its own.
+    assert total.max() <= schedule.bound_j + tolerance
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_bound_holds_against_random_partners_and_plans(seed):
+    """Random forces, random primitive guesses and templates, random Xd: the tank stays above
+    its floor and W + S + T <= S(0) + T(0)."""
+    rng = np.random.default_rng(seed)
+    params = VariableImpedanceParameters(
+        enabled=True, tank=EnergyTankParameters(initial_j=0.2, capacity_j=0.5)
+    )
+    schedule = ConfidenceImpedance(params, AdmittanceGains(), PERIOD)
+    law = schedule.law
+    law.set_mass(np.array([5.0, 5.0, 5.0, 0.0]))
+    law.reset(np.array([0.0, 0.0, 0.75, 0.0]))
+    xd = np.array([0.0, 0.0, 0.75, 0.0])
+    dxd = np.zeros(4)
+    force = np.zeros(4)
+    primitive, template = Primitive.STOP, np.zeros(3)
+    for k in range(4000):
+        t = k * PERIOD
+        if rng.random() < 0.01:  # a new guess of the partner's intention
+            primitive = Primitive(rng.choice([p.value for p in Primitive]))
+            template = rng.normal(0.0, 0.3, 3) * np.array(primitive.project((1.0, 1.0, 1.0)))
+        # A partner pushing and pulling at random (a bounded random walk), plus shocks.
+        force = np.clip(force + rng.normal(0.0, 4.0, 4), -60.0, 60.0)
+        force[2] = 5.0 * 9.80665 + rng.normal(0.0, 2.0)
+        if rng.random() < 0.005:
+            force[:2] += rng.normal(0.0, 40.0, 2)
+        dxd = 0.98 * dxd + rng.normal(0.0, 0.02, 4) * np.array([1.0, 1.0, 0.0, 1.0])
+        xd = xd + dxd * PERIOD
+        s = law.state
+        feedforward = law.mass * (np.zeros(4) - np.array([0.0, 0.0, -9.80665, 0.0]))
+        schedule.update(t, primitive, template, s.position, s.velocity, xd, dxd, force, feedforward)
+        law.step(force, xd, dxd, np.zeros(4))
+    assert schedule.tank.refused_j > 0.0 or schedule.tank.energy_j > 0.0
+    _check(schedule, tolerance=1e-3 * schedule.bound_j + 1e-3)
+
+
+def test_an_empty_tank_refuses_stiffness_rises():
+    tank = EnergyTank(EnergyTankParameters(initial_j=0.05, capacity_j=1.0, floor_j=0.0))
+    error = np.array([0.5, 0.0, 0.0, 0.0])
+    # Raising K_x from 10 to 40 with e = 0.5 m would cost 1/2 * 30 * 0.25 = 3.75 J.
+    k = tank.limit_stiffness(np.array([10.0, 40, 250, 25]), np.array([40.0, 40, 250, 25]), error)
+    assert 10.0 < k[0] < 40.0
+    assert tank.energy_j == pytest.approx(0.0, abs=1e-12)
+    assert tank.refused_j == pytest.approx(3.75 - 0.05)
+    # Lowering K gives the energy back.
+    k = tank.limit_stiffness(k, np.array([10.0, 40, 250, 25]), error)
+    assert tank.energy_j == pytest.approx(0.05)
+
+
+def test_bad_tank_and_gains_are_clear_errors():
+    with pytest.raises(InvalidParameter, match="initial_j"):
+        EnergyTank(EnergyTankParameters(initial_j=3.0, capacity_j=2.0))
+    law = VariableAdmittanceLaw(AdmittanceGains(), PERIOD)
+    with pytest.raises(InvalidParameter, match="B > 0"):
+        law.set_gains(np.array([40.0, 40, 250, 25]), np.array([85.0, 0.0, 200, 50]))
+
+
+def test_constant_gains_give_the_papers_law_step_for_step():
+    """With the schedule's gains equal to Table II, the variable law is the paper's law."""
+    a, b = (
+        AdmittanceLaw(AdmittanceGains(), PERIOD),
+        VariableAdmittanceLaw(AdmittanceGains(), PERIOD),
+    )
+    b.set_gains(AdmittanceGains().stiffness, AdmittanceGains().damping)
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        f, xd = rng.normal(0, 10, 4), rng.normal(0, 1, 4)
+        assert np.array_equal(
+            a.step(f, xd, xd * 0.1, xd * 0.01), b.step(f, xd, xd * 0.1, xd * 0.01)
+        )
+
+
+def test_default_scenarios_keep_the_papers_constant_gains():
+    sim = DyadSimulator(load_scenario("stop_and_go"))
+    assert sim.controller.gain_schedule is None
+    assert type(sim.controller.law) is AdmittanceLaw
+
+
+@pytest.mark.parametrize("index", range(2))
+def test_in_the_dyad_with_random_partners_the_tank_never_empties_below_its_floor(index):
+    base = load_scenario("stop_and_go")
+    human = list(PartnerPopulation().sample(base.human, 2, seed=5))[index]
+    vi = dataclasses.replace(base.variable_impedance, enabled=True)
+    scenario = dataclasses.replace(base, human=human, variable_impedance=vi)
+    sim = DyadSimulator(scenario, seed=index)
+    sim.run()
+    schedule = sim.controller.gain_schedule
+    assert schedule is not None
+    _check(schedule, tolerance=1e-3 * schedule.bound_j + 1e-3)
+    # The schedule did act: B went below Table II's while the follower was confident.
+    assert min(s.damping[0] for s in schedule.trace) < 0.8 * 85.0

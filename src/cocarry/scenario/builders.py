@@ -21,6 +21,7 @@ from cocarry.motion_planning.dyad_footprint import DyadFootprint, FootprintParam
 from cocarry.motion_planning.dyad_path_planner import DyadPathPlanner, NoPathFound
 from cocarry.motion_planning.room_geometry import RoomGeometry
 from cocarry.planning.bci_leader import BciLeader
+from cocarry.planning.centred_proactive_follower import CentredProactiveFollower
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.joystick_leader import JoystickLeader
 from cocarry.planning.oracle_follower import OracleFollower
@@ -72,6 +73,8 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     p = scenario.planner
     period = scenario.control.period_s
     if kind == "proactive":
+        if p.rotation_centre.mode == "estimated":
+            return CentredProactiveFollower(p.template, p.proactive, p.rotation_centre, period)
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "passive":
         return PassiveFollower()

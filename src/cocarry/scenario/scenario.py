@@ -15,6 +15,7 @@ from cocarry.planning.planner_parameters import (
     LeaderParameters,
     TemplateParameters,
 )
+from cocarry.planning.rotation_centre_estimator import RotationCentreParameters
 from cocarry.planning.sequence_planner import SequenceStep
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.simulation.dyad.robot_parameters import RobotParameters
@@ -51,6 +52,11 @@ class PlannerSetup(Parameters):
     template: TemplateParameters = param(TemplateParameters(), "-", "filter (11) and default V")
     proactive: FollowerParameters = param(FollowerParameters(), "-", "thresholds of III.C")
     leader: LeaderParameters = param(LeaderParameters(), "-", "joystick leader amplitudes")
+    rotation_centre: RotationCentreParameters = param(
+        RotationCentreParameters(),
+        "-",
+        "the proactive follower's centre of rotation (hands: the paper's; estimated: beyond it)",
+    )
     path_leader: PathLeaderParameters = param(
         PathLeaderParameters(), "-", "the autonomous leader (roles.device = planner)"
     )

@@ -98,11 +98,11 @@ class DyadPathPlanner:
         self.plan_cpu_times_s: list[float] = []
         self._goal_poses = self._candidate_goals()
 
-    def _table_in_goal(self, x: float, y: float, yaw: float) -> bool:
+    def _table_in_goal(self, x: float, y: float, yaw: float, margin_m: float | None = None) -> bool:
         length = self.footprint.params.table_length_m
         half_width = 0.5 * self.footprint.params.table_width_m
         c, s = math.cos(yaw), math.sin(yaw)
-        m = self.params.goal_margin_m
+        m = self.params.goal_margin_m if margin_m is None else margin_m
         for along in (0.0, length):
             for across in (-half_width, half_width):
                 px, py = x + c * along - s * across, y + s * along + c * across
@@ -112,6 +112,10 @@ class DyadPathPlanner:
                 ):
                     return False
         return True
+
+    def table_in_goal(self, x: float, y: float, yaw: float, margin_m: float = 0.0) -> bool:
+        """Whether the whole table, with X at this pose, lies ``margin_m`` inside the goal box."""
+        return self._table_in_goal(x, y, yaw, margin_m)
 
     def _candidate_goals(self) -> list[tuple[float, float, float]]:
         """Collision-free poses of X with the table in the goal, nearest the goal's centre."""

@@ -33,6 +33,7 @@ from cocarry.planning.sequence_planner import SequencePlanner
 from cocarry.scenario.scenario import FOLLOWERS, Scenario
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
+from cocarry.scheme.role_arbiter import RoleArbiter
 from cocarry.scheme.role_manager import RoleManager
 from cocarry.simulation.human.intention_script import IntentionScript
 
@@ -153,7 +154,22 @@ def build_controller(
     if scenario.variable_impedance.enabled:
         c = scenario.control
         schedule = ConfidenceImpedance(scenario.variable_impedance, c.gains, c.period_s)
-    return CarryController(scenario.control, roles, initial_pose(scenario), schedule)
+    arbiter = None
+    if scenario.roles.arbiter.enabled:
+        leader = planners.get(Role.LEADER)
+        if not isinstance(leader, PathLeader) or Role.FOLLOWER not in planners:
+            raise InvalidParameter(
+                "roles.arbiter.enabled",
+                True,
+                "only with roles.device = 'planner' and a follower (the robot leads to the goal)",
+            )
+        goal = leader.motion_planner
+
+        def in_goal(pose: np.ndarray) -> bool:
+            return goal.table_in_goal(float(pose[0]), float(pose[1]), float(pose[3]))
+
+        arbiter = RoleArbiter(scenario.roles.arbiter, in_goal)
+    return CarryController(scenario.control, roles, initial_pose(scenario), schedule, arbiter)
 
 
 def build_leader_device(
@@ -167,8 +183,8 @@ def build_leader_device(
     elif r.device == "operator":
         device = ScriptedOperator(r.operator)
     elif r.device == "planner":
-        if r.initial != "follower":
-            return None
+        if r.initial != "follower" or r.arbiter.enabled:
+            return None  # the robot leads from the start, or decides itself when
         # The robot presses its own leadership key when it is to take the lead.
         t = scenario.planner.path_leader.take_lead_s
         return ScriptedTimeline((TimelineEvent(t, ("leadership",)), TimelineEvent(t + 0.2, ())))

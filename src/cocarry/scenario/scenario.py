@@ -18,6 +18,7 @@ from cocarry.planning.planner_parameters import (
 from cocarry.planning.rotation_centre_estimator import RotationCentreParameters
 from cocarry.planning.sequence_planner import SequenceStep
 from cocarry.scheme.control_parameters import ControlParameters
+from cocarry.scheme.role_arbiter import RoleArbiterParameters
 from cocarry.simulation.dyad.robot_parameters import RobotParameters
 from cocarry.simulation.dyad.table_body import TableParameters
 from cocarry.simulation.human.human_parameters import HumanParameters
@@ -89,6 +90,11 @@ class RoleSetup(Parameters):
         choices=["joystick", "bci"],
     )
     bci: BciParameters = param(BciParameters(), "-", "the BCI's lag and false positives (VI)")
+    arbiter: RoleArbiterParameters = param(
+        RoleArbiterParameters(),
+        "-",
+        "beyond the paper: automatic role switching from haptic cues (device = planner)",
+    )
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from cocarry.planning.planner import PlannerObservation
 from cocarry.planning.primitive import Primitive
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.scheme.role import Role
+from cocarry.scheme.role_arbiter import RoleArbiter
 from cocarry.scheme.role_manager import RoleManager
 
 Vector = NDArray[np.float64]
@@ -57,6 +58,8 @@ class CarryController:
         initial_pose: X at start-up (x, y, z, yaw), where the hands hold the object.
         gain_schedule: Beyond the paper: K and B scheduled by the follower's confidence, with
             an energy tank; None (default): the paper's constant gains.
+        role_arbiter: Beyond the paper: roles switched from haptic cues (the leadership key
+            still wins); None (default): the key alone switches roles.
     """
 
     def __init__(
@@ -65,6 +68,7 @@ class CarryController:
         roles: RoleManager,
         initial_pose: Vector,
         gain_schedule: ConfidenceImpedance | None = None,
+        role_arbiter: RoleArbiter | None = None,
     ) -> None:
         pose = np.asarray(initial_pose, dtype=float)
         if pose.shape != (4,) or not np.all(np.isfinite(pose)):
@@ -72,6 +76,7 @@ class CarryController:
         self.params = params
         self.roles = roles
         self.gain_schedule = gain_schedule
+        self.role_arbiter = role_arbiter
         self.law = (
             AdmittanceLaw(params.gains, params.period_s)
             if gain_schedule is None
@@ -153,6 +158,11 @@ class CarryController:
                 return self._output(force, None, np.zeros(3), "startup")
             self._start(time_s)
         self.roles.on_joystick(joystick, time_s, self._desired)
+        if self.role_arbiter is not None:
+            state = self.law.state
+            self.role_arbiter.step(
+                time_s, joystick, self.roles, self._desired, state.position, force
+            )
         planner = self.roles.planner
         s = self.law.state
         observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)

@@ -11,9 +11,9 @@ Cues (the partner's force is what the robot measures at X, the interaction):
 
 - hand-over: the partner has led (the follower has guessed a motion since the last switch),
   then the follower has guessed Stop for ``idle_s`` and the force stayed below
-  ``relaxed_force_n`` (and the torque below ``relaxed_torque_nm``) all that time: the partner neither leads nor holds the table against
-  the robot (a leader who only pauses keeps a co-contraction force); and the table is not
-  already in the goal;
+  ``relaxed_force_n`` (the torque below ``relaxed_torque_nm``) all that time: the partner
+  neither leads nor holds the table against the robot (a leader who pauses with an offset
+  keeps a co-contraction force); and the table is not already in the goal;
 - resistance: leading, the force the robot must apply exceeds ``resist_force_n`` for
   ``resist_s`` (the partner holds back or pulls elsewhere).
 """

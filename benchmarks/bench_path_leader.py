@@ -35,8 +35,11 @@ def _planner_scenario(name: str, take_lead_s: float | None):
     scenario = with_leader(load_scenario(name), "planner")
     if take_lead_s is not None:
         lead = dataclasses.replace(scenario.planner.path_leader, take_lead_s=take_lead_s)
+        # The robot leads slower than the scripted partners walk: more time to get there.
         scenario = dataclasses.replace(
-            scenario, planner=dataclasses.replace(scenario.planner, path_leader=lead)
+            scenario,
+            planner=dataclasses.replace(scenario.planner, path_leader=lead),
+            duration_s=scenario.duration_s + 40.0,
         )
     return scenario
 

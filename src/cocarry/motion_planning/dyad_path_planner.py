@@ -47,7 +47,7 @@ class MotionPlannerParameters(Parameters):
         le=10_000_000,
     )
     time_budget_s: float = param(
-        10.0,
+        60.0,
         "s",
         "wall-clock safety limit; hit before the iterations, the plan may depend on the machine",
         gt=0.0,

@@ -8,6 +8,8 @@ It reports
   to the goal, and the partner's force (RMS of |Fh| over the phase where the robot leads);
 - the planner leader leading from the end of start-up (t = 2 s) on every shipped scenario
   with a goal, two_doors included (both doors, then);
+- the planner leader leading from t = 2 s on the population's first test episodes (rooms:
+  open floor, corridor, two doors);
 - OMPL's time per plan (RRT-Connect, Reeds-Shepp SE(2), the whole dyad's footprint) from
   random collision-free poses of the two-door rooms: median and p99, wall-clock and CPU.
 
@@ -25,6 +27,7 @@ import time
 import numpy as np
 
 from cocarry.analysis.metrics import summarize
+from cocarry.evaluation import draw_episodes, load_population
 from cocarry.motion_planning import NoPathFound
 from cocarry.scenario import load_scenario, shipped_scenarios
 from cocarry.scenario.builders import build_path_leader, with_leader
@@ -32,7 +35,11 @@ from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 
 
 def _planner_scenario(name: str, take_lead_s: float | None):
-    scenario = with_leader(load_scenario(name), "planner")
+    return _planner_scenario_from(load_scenario(name), take_lead_s)
+
+
+def _planner_scenario_from(base, take_lead_s: float | None):
+    scenario = with_leader(base, "planner")
     if take_lead_s is not None:
         lead = dataclasses.replace(scenario.planner.path_leader, take_lead_s=take_lead_s)
         # The robot leads slower than the scripted partners walk: more time to get there.
@@ -101,6 +108,7 @@ def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5, help="seeds of the two-door comparison")
     parser.add_argument("--plans", type=int, default=40, help="random starts for plan times")
+    parser.add_argument("--episodes", type=int, default=10, help="population test episodes")
     args = parser.parse_args(argv)
     logging.disable(logging.WARNING)
     report: dict = {"two_doors": [], "shipped": {}, "plan_times": {}}
@@ -118,12 +126,16 @@ def main(argv: list[str] | None = None) -> dict:
             f" {pl['to_goal_s']:9.2f} {pl['partner_force_rms_N']:11.2f}"
         )
     rows = report["two_doors"]
-    ratio = np.array([r["planner"]["to_goal_s"] / r["operator"]["to_goal_s"] for r in rows])
-    force = np.array(
-        [r["planner"]["partner_force_rms_N"] / r["operator"]["partner_force_rms_N"] for r in rows]
-    )
-    print(f" time-to-goal ratio planner/operator: max {np.nanmax(ratio):.2f}")
-    print(f" partner force ratio planner/operator: max {np.nanmax(force):.2f}")
+    if rows:
+        ratio = np.array([r["planner"]["to_goal_s"] / r["operator"]["to_goal_s"] for r in rows])
+        force = np.array(
+            [
+                r["planner"]["partner_force_rms_N"] / r["operator"]["partner_force_rms_N"]
+                for r in rows
+            ]
+        )
+        print(f" time-to-goal ratio planner/operator: max {np.nanmax(ratio):.2f}")
+        print(f" partner force ratio planner/operator: max {np.nanmax(force):.2f}")
     print("planner leading from t = 2 s, every shipped scenario with a goal (seed 0)")
     for name in shipped_scenarios():
         if load_scenario(name).goal is None:
@@ -134,6 +146,25 @@ def main(argv: list[str] | None = None) -> dict:
             f" {name:14s} ok {r['success']!s:>5} collisions {r['collisions']}"
             f" to_goal_s {r['to_goal_s']:.2f}"
         )
+    print(f"planner leading from t = 2 s, population test split (first {args.episodes})")
+    report["population"] = {}
+    for episode in draw_episodes(load_population(None), "test", args.episodes, seed=0):
+        sc = episode.scenario
+        if sc.goal is None:
+            continue
+        scenario = _planner_scenario_from(sc, 2.0)
+        try:
+            r = _run(scenario, 0)
+        except NoPathFound as exc:
+            r = {"success": False, "collisions": 0, "to_goal_s": float("nan"), "no_path": str(exc)}
+        report["population"][sc.name] = r
+        print(
+            f" {sc.name:20s} walls {len(sc.walls)} ok {r['success']!s:>5} collisions"
+            f" {r['collisions']} to_goal_s {r['to_goal_s']:.2f}"
+            + (" no path" if "no_path" in r else "")
+        )
+    if args.plans <= 0:
+        return report
     times = _plan_times(args.plans)
     report["plan_times"] = times
     print(

@@ -50,6 +50,11 @@ def _legs(path: DyadPath) -> list[tuple[int, int]]:
     return legs
 
 
+def _settle_s(leader: PathLeader) -> float:
+    """Time after the path's end before the leader checks that the table is in the goal."""
+    return leader.path_params.settle_s
+
+
 class PathLeader(JoystickLeader):
     """Leads the dyad along an OMPL path from its pose to the goal.
 
@@ -90,6 +95,7 @@ class PathLeader(JoystickLeader):
         self._pressed: frozenset[Button] = frozenset()
         self._radius = leader.walk_speed / leader.turn_rate
         self._planned_from: tuple[float, float, float] | None = None
+        self._reached_s = math.inf
 
     def _event(self, time_s: float, text: str, error: bool = False) -> None:
         self.events.append((time_s, text))
@@ -142,12 +148,16 @@ class PathLeader(JoystickLeader):
         # Past the leg's end along its direction of motion (less the filter's lag, at a cusp).
         ahead = sign * ((x - ex) * math.cos(eyaw) + (y - ey) * math.sin(eyaw))
         lag = p.lead_s * self.params.walk_speed if self._leg + 1 < len(self._legs) else 0.0
-        if math.hypot(ex - x, ey - y) < p.goal_tolerance_m or i >= b or ahead > -lag:
+        near = math.hypot(ex - x, ey - y)
+        # "Past the end" only means something near it (a curved leg may end facing back).
+        passed = near < p.lookahead_m + lag and ahead > -lag
+        if near < p.goal_tolerance_m or i >= b or passed:
             if self._leg + 1 < len(self._legs):
                 self._leg += 1
                 self._index = self._legs[self._leg][0]
                 return self._command(time_s, x, y, yaw)
             self.reached = True
+            self._reached_s = time_s
             self._event(time_s, "end of the path reached")
             return frozenset()
         lateral, heading = path.error(i, x, y, yaw)
@@ -206,6 +216,11 @@ class PathLeader(JoystickLeader):
     def decide(self, observation: PlannerObservation) -> None:
         t = observation.time_s
         why = None if self.path is None or self.reached else self._dragged(observation)
+        if self.path is not None and self.reached and t - self._reached_s >= _settle_s(self):
+            # Closed loop on the pose to the end: X itself must have the table in the goal.
+            x, y, _, yaw = observation.position.tolist()
+            if not self.motion_planner.table_in_goal(x, y, yaw):
+                why = "the table is not in the goal at the path's end"
         if why is not None and t - self._last_plan_s >= self.path_params.replan_interval_s:
             # Give in: Xd restarts where the partner has taken X, and the path from there.
             x, y, _z, yaw = observation.position.tolist()

@@ -66,4 +66,11 @@ class PathLeaderParameters(Parameters):
     path_tolerance_deg: float = param(
         30.0, "deg", "Xd's heading off the path's by more than this: plan again", gt=0.0, le=90.0
     )
+    settle_s: float = param(
+        2.0,
+        "s",
+        "after the path's end, time to settle before checking the table is in the goal",
+        ge=0.0,
+        le=30.0,
+    )
     replan_interval_s: float = param(2.0, "s", "least time between two plans", ge=0.0, le=60.0)

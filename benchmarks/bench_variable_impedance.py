@@ -21,6 +21,7 @@ import numpy as np
 
 from cocarry.analysis.metrics import summarize
 from cocarry.evaluation import draw_episodes, load_population
+from cocarry.scenario import load_scenario, shipped_scenarios
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 
 
@@ -52,17 +53,26 @@ def run_episode(scenario, scheduled: bool) -> dict[str, float]:
 def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=20, help="test-split episodes")
+    parser.add_argument(
+        "--shipped", action="store_true", help="the shipped scenarios instead of the test split"
+    )
     args = parser.parse_args(argv)
     logging.disable(logging.WARNING)
-    episodes = draw_episodes(load_population(None), "test", args.episodes, seed=0)
+    if args.shipped:
+        scenarios = [load_scenario(n) for n in shipped_scenarios()]
+    else:
+        episodes = draw_episodes(load_population(None), "test", args.episodes, seed=0)
+        scenarios = [e.scenario for e in episodes]
     rows = []
-    print(" episode | constant: ok F_partner | scheduled: ok F_partner tank_min excess")
-    for episode in episodes:
-        a = run_episode(episode.scenario, False)
-        b = run_episode(episode.scenario, True)
+    print(
+        " episode              | constant: ok F_partner | scheduled: ok F_partner tank_min excess"
+    )
+    for scenario in scenarios:
+        a = run_episode(scenario, False)
+        b = run_episode(scenario, True)
         rows.append((a, b))
         print(
-            f" {episode.index:7d} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"
+            f" {scenario.name:20s} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"
             f" {b['success']:4.0f} {b['partner_force_mean_N']:9.2f} {b['tank_min_J']:8.3f}"
             f" {b['bound_excess_J']:+.2e}"
         )

@@ -3,6 +3,7 @@
 import json
 
 import pandas as pd
+import pytest
 
 from cocarry.cli import main
 
@@ -70,3 +71,20 @@ def test_evaluate_over_a_partner_population(capsys):
     out = capsys.readouterr().out
     assert "2 partners drawn with seed 0" in out
     assert "proactive / passive force, per partner" in out
+
+
+def test_run_with_the_planner_leader(tmp_path, capsys):
+    """`--leader planner`: the robot takes the lead after start-up and reaches the goal."""
+    out = tmp_path / "planner"
+    assert (
+        main(
+            ["run", "turn_in_place", "--leader", "planner", "--no-figures", "-q", "--out", str(out)]
+        )
+        == 0
+    )
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["success"] is True and summary["collisions"] == 0
+    roles = pd.read_parquet(out / "log.parquet")["role"].astype(str)
+    assert "leader" in set(roles)
+    with pytest.raises(SystemExit):  # argparse refuses an unknown leader
+        main(["run", "turn_in_place", "--leader", "nobody", "-q"])

@@ -43,7 +43,11 @@ class VariableImpedanceParameters(Parameters):
         0.5, "-", "K at full confidence, as a fraction of Table II's", ge=0.0, le=1.0
     )
     damping_stopping: float = param(
-        1.3, "-", "B while stopping, as a fraction of Table II's", ge=1.0, le=5.0
+        1.0,
+        "-",
+        "B while stopping, as a fraction of Table II's (1: no boost; chosen on the train split)",
+        ge=1.0,
+        le=5.0,
     )
     stopping_s: float = param(1.0, "s", "how long after entering Stop B stays raised", ge=0.0)
     confidence_rise_s: float = param(

@@ -186,7 +186,8 @@ def build_leader_device(
         if r.initial != "follower" or r.arbiter.enabled:
             return None  # the robot leads from the start, or decides itself when
         # The robot presses its own leadership key when it is to take the lead.
-        t = scenario.planner.path_leader.take_lead_s
+        # Not before the start-up hold ends: the controller reads no key until then.
+        t = max(scenario.planner.path_leader.take_lead_s, scenario.control.startup_s)
         return ScriptedTimeline((TimelineEvent(t, ("leadership",)), TimelineEvent(t + 0.2, ())))
     else:
         return None

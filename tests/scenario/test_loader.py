@@ -65,6 +65,27 @@ def test_shipped_scenarios_load():
         ),
         # impossible geometry: an empty goal
         (("max_corner = [4.6, 6.0]", "max_corner = [1.0, 6.0]"), "max_corner", "> min_corner"),
+        # beyond the paper: bad planner and schedule parameters
+        (
+            ("[robot]", "[planner.path_leader.motion_planner]\niterations = 0\n\n[robot]"),
+            "planner.path_leader.motion_planner.iterations",
+            ">= 1",
+        ),
+        (
+            ("[robot]", '[planner.rotation_centre]\nmode = "magic"\n\n[robot]'),
+            "planner.rotation_centre.mode",
+            "one of",
+        ),
+        (
+            ("[robot]", "[variable_impedance]\ndamping_confident = 0.0\n\n[robot]"),
+            "variable_impedance.damping_confident",
+            "> 0.05",
+        ),
+        (
+            ("[robot]", "[roles.arbiter]\nidle_s = -1.0\n\n[robot]"),
+            "roles.arbiter.idle_s",
+            "> 0",
+        ),
         # inconsistent: the partner grasps while the robot weighs the table
         (
             ("[robot]", "[human]\ngrasp_time_s = 0.2\n\n[robot]"),
@@ -106,4 +127,12 @@ def test_a_leader_needs_a_device(tmp_path):
         ),
     )
     with pytest.raises(InvalidParameter, match=r"roles\.device"):
+        load_scenario(path)
+
+
+def test_the_planner_device_needs_a_goal(tmp_path):
+    text = BASE.replace('device = "operator"', 'device = "planner"')
+    text = text[: text.index("[goal]")]
+    path = _write(tmp_path, text)
+    with pytest.raises(InvalidParameter, match="goal"):
         load_scenario(path)

@@ -4,17 +4,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cocarry.control.confidence_impedance import VariableImpedanceParameters
 from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
 from cocarry.parameters import Parameters, param
+from cocarry.planning.path_leader_parameters import PathLeaderParameters
 from cocarry.planning.planner_parameters import (
     FollowerParameters,
     LeaderParameters,
     TemplateParameters,
 )
+from cocarry.planning.rotation_centre_estimator import RotationCentreParameters
 from cocarry.planning.sequence_planner import SequenceStep
 from cocarry.scheme.control_parameters import ControlParameters
+from cocarry.scheme.role_arbiter import RoleArbiterParameters
 from cocarry.simulation.dyad.robot_parameters import RobotParameters
 from cocarry.simulation.dyad.table_body import TableParameters
 from cocarry.simulation.human.human_parameters import HumanParameters
@@ -49,6 +53,14 @@ class PlannerSetup(Parameters):
     template: TemplateParameters = param(TemplateParameters(), "-", "filter (11) and default V")
     proactive: FollowerParameters = param(FollowerParameters(), "-", "thresholds of III.C")
     leader: LeaderParameters = param(LeaderParameters(), "-", "joystick leader amplitudes")
+    rotation_centre: RotationCentreParameters = param(
+        RotationCentreParameters(),
+        "-",
+        "the proactive follower's centre of rotation (hands: the paper's; estimated: beyond it)",
+    )
+    path_leader: PathLeaderParameters = param(
+        PathLeaderParameters(), "-", "the autonomous leader (roles.device = planner)"
+    )
 
 
 @dataclass(frozen=True)
@@ -61,8 +73,9 @@ class RoleSetup(Parameters):
     device: str = param(
         "none",
         "-",
-        "leader input: none, a timeline, or a closed-loop operator",
-        choices=["none", "timeline", "operator"],
+        "leader input: none, a timeline, a closed-loop operator, or planner: the robot leads "
+        "on its own along an OMPL path to the goal",
+        choices=["none", "timeline", "operator", "planner"],
     )
     timeline: tuple[TimelineEvent, ...] = param(
         (), "-", "button states over time (device = timeline)"
@@ -77,6 +90,11 @@ class RoleSetup(Parameters):
         choices=["joystick", "bci"],
     )
     bci: BciParameters = param(BciParameters(), "-", "the BCI's lag and false positives (VI)")
+    arbiter: RoleArbiterParameters = param(
+        RoleArbiterParameters(),
+        "-",
+        "beyond the paper: automatic role switching from haptic cues (device = planner)",
+    )
 
 
 @dataclass(frozen=True)
@@ -95,6 +113,11 @@ class Scenario(Parameters):
         le=60.0,
     )
     control: ControlParameters = param(ControlParameters(), "-", "the robot's control scheme")
+    variable_impedance: VariableImpedanceParameters = param(
+        VariableImpedanceParameters(),
+        "-",
+        "beyond the paper: K and B scheduled by the follower's confidence, with an energy tank",
+    )
     planner: PlannerSetup = param(PlannerSetup(), "-", "planners")
     roles: RoleSetup = param(RoleSetup(), "-", "roles and leader input")
     table: TableParameters = param(TableParameters(), "-", "the carried table")

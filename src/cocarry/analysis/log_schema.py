@@ -65,6 +65,28 @@ NUMERIC_COLUMNS: tuple[Column, ...] = (
     Column("sensor_fault", "-", "1 while the force measurement is not finite (last value held)"),
     Column("running", "-", "1 once the admittance law is engaged (after start-up)"),
     Column("mass_estimate", "kg", "M estimated at start-up (NaN before)"),
+    # The safety supervisor (issue 12): NaN when it is off.
+    Column(
+        "safety_mode",
+        "-",
+        "-1 start-up, 0 engaged, 1 compliant (force limit), 2 hold (no usable force or the "
+        "partner let go), 3 safe stop (the legs failed)",
+    ),
+    Column("safety_speed_limit", "-", "1 while the hands' speed or yaw rate is clamped"),
+    Column("safety_accel_limit", "-", "1 while the hands' acceleration is clamped"),
+    Column("safety_reach_limit", "-", "1 while outward motion is slowed (X far from the CoM)"),
+    Column("safety_walking_limit", "-", "1 while Xd is slowed to what the legs can follow"),
+    Column("safety_force_limit", "-", "1 while the force is over its limit (yield only)"),
+    Column("sensor_nan", "-", "1 on a non-finite force reading"),
+    Column("sensor_stuck", "-", "1 while the force reading is stuck"),
+    Column("sensor_spike", "-", "1 while a force step beyond any interaction is held out"),
+    Column("sensor_bias", "N", "horizontal force bias compensated (0: none)"),
+    Column("sensor_bad_tare", "-", "1 when the start-up offset is beyond its limit"),
+    Column("partner_released", "-", "1 while the robot carries the whole weight"),
+    Column("walking_failure", "-", "1 while the legs report a failure (safe stop)"),
+    Column("input_lost", "-", "1 while the robot leads and its input device is lost"),
+    Column("engage_fade", "-", "weight of the engagement force still faded out (1 -> 0)"),
+    Column("reach", "m", "horizontal distance from the CoM to X (NaN without legs)"),
 )
 
 # The robot's legs (issue 3): hosts whose robot does not walk leave them NaN / "none".

@@ -21,6 +21,7 @@ from cocarry.planning.passive_follower import PassiveFollower
 from cocarry.planning.planner import Planner
 from cocarry.planning.proactive_follower import ProactiveFollower
 from cocarry.planning.sequence_planner import SequencePlanner
+from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scenario.scenario import FOLLOWERS, Scenario
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
@@ -72,7 +73,11 @@ def build_controller(
         else:
             planners[Role.LEADER] = JoystickLeader(p.template, p.leader, period)
     roles = RoleManager(planners, Role(scenario.roles.initial))
-    return CarryController(scenario.control, roles, initial_pose(scenario))
+    safety = None
+    if scenario.safety.enabled:
+        walking = scenario.walking.pattern_generator if scenario.walking.enabled else None
+        safety = SafetySupervisor(scenario.safety, period, walking)
+    return CarryController(scenario.control, roles, initial_pose(scenario), safety)
 
 
 def build_leader_device(

@@ -14,6 +14,8 @@ from cocarry.planning.planner_parameters import (
     TemplateParameters,
 )
 from cocarry.planning.sequence_planner import SequenceStep
+from cocarry.safety.safety_parameters import SafetyParameters
+from cocarry.scenario.fault import Fault
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.simulation.dyad.robot_parameters import RobotParameters
 from cocarry.simulation.dyad.table_body import TableParameters
@@ -105,6 +107,8 @@ class Scenario(Parameters):
     walls: tuple[Wall, ...] = param((), "-", "walls")
     doors: tuple[Door, ...] = param((), "-", "doors (labels and checks)")
     goal: GoalRegion | None = param(None, "-", "region the whole table must reach; none: no goal")
+    safety: SafetyParameters = param(SafetyParameters(), "-", "the safety supervisor (issue 12)")
+    faults: tuple[Fault, ...] = param((), "-", "injected faults (issue 12)")
 
     @property
     def has_partner(self) -> bool:

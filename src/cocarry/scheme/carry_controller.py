@@ -21,6 +21,8 @@ from cocarry.errors import InvalidParameter
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.planner import PlannerObservation
 from cocarry.planning.primitive import Primitive
+from cocarry.safety.legs_status import LegsStatus
+from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_manager import RoleManager
@@ -53,9 +55,17 @@ class CarryController:
         params: Rate, gains, sharing, start-up window.
         roles: The planners per role and the initial role.
         initial_pose: X at start-up (x, y, z, yaw), where the hands hold the object.
+        safety: The safety supervisor between the law and the hands (issue 12); None runs
+            the paper's scheme unsupervised.
     """
 
-    def __init__(self, params: ControlParameters, roles: RoleManager, initial_pose: Vector) -> None:
+    def __init__(
+        self,
+        params: ControlParameters,
+        roles: RoleManager,
+        initial_pose: Vector,
+        safety: SafetySupervisor | None = None,
+    ) -> None:
         pose = np.asarray(initial_pose, dtype=float)
         if pose.shape != (4,) or not np.all(np.isfinite(pose)):
             raise InvalidParameter("initial_pose", list(np.ravel(pose)), "4 finite values")
@@ -72,6 +82,9 @@ class CarryController:
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
         self.law.reset(pose)
+        self.safety = safety
+        if safety is not None:
+            safety.start_hold(pose)
 
     @property
     def desired(self) -> DesiredTrajectory:
@@ -119,7 +132,11 @@ class CarryController:
         log.info("t=%.3f s: estimated M = %.3f kg; admittance engaged", time_s, mass)
 
     def step(
-        self, time_s: float, force_measured: Vector, joystick: JoystickState = RELEASED
+        self,
+        time_s: float,
+        force_measured: Vector,
+        joystick: JoystickState = RELEASED,
+        legs: LegsStatus | None = None,
     ) -> ControllerOutput:
         """One control tick.
 
@@ -128,7 +145,11 @@ class CarryController:
             force_measured: F at X (fx, fy, fz, tau_z), world frame, [N] and [N.m]: the force
                 the robot's hands apply on the object. NaN/inf are a logged sensor fault.
             joystick: The leader's input device state.
+            legs: The robot's body and walking health, for the supervisor's reach limit and
+                safe stop (None: a host without legs).
         """
+        if self.safety is not None:
+            return self._step_supervised(self.safety, time_s, force_measured, joystick, legs)
         force = self._guard(force_measured, time_s)
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
@@ -145,6 +166,43 @@ class CarryController:
         self._desired = planned.trajectory
         d = planned.trajectory
         self.law.step(force, d.position, d.velocity, d.acceleration)
+        return self._output(force, planned.primitive, planned.template, planner.name)
+
+    def _step_supervised(
+        self,
+        safety: SafetySupervisor,
+        time_s: float,
+        force_measured: Vector,
+        joystick: JoystickState,
+        legs: LegsStatus | None,
+    ) -> ControllerOutput:
+        """The same tick with the safety supervisor between the law and the hands."""
+        p = self.params
+        estimating = time_s < p.mass_estimation_s - 1e-9
+        check = safety.measure(time_s, force_measured, taring=estimating and not self.running)
+        force = check.force
+        self._fault = not check.valid
+        if not self.running:
+            if time_s < p.startup_s - 1e-9:
+                if estimating and check.valid:
+                    self.mass_estimator.add(float(force[2]))
+                return self._output(force, None, np.zeros(3), "startup")
+            self._start(time_s)
+            safety.engage(time_s, self.initial_pose, force, self.mass_estimate_kg, p.share)
+        s = self.law.state
+        leading = self.roles.role == Role.LEADER
+        if safety.update(time_s, s.position, check, legs, joystick, leading):
+            self._desired = DesiredTrajectory.at_rest(s.position)
+            self.roles.start(time_s, self._desired)
+        self.roles.on_joystick(joystick, time_s, self._desired)
+        planner = self.roles.planner
+        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        planned = planner.step(observation)
+        self._desired = planned.trajectory
+        d = safety.desired(time_s, planned.trajectory, s.position)
+        self.law.step(safety.law_force(time_s, force), d.position, d.velocity, d.acceleration)
+        position, velocity = safety.limit(time_s, s.position, s.velocity, legs)
+        self.law.state.position, self.law.state.velocity = position, velocity
         return self._output(force, planned.primitive, planned.template, planner.name)
 
     def _output(

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
 from cocarry.planning.intention import IntendedTrajectory
+from cocarry.safety.safety_supervisor import SAFETY_SIGNALS
 from cocarry.scenario.scenario import Scenario
 from cocarry.scheme.carry_controller import CarryController, ControllerOutput
 from cocarry.scheme.role import Role
@@ -31,6 +32,7 @@ Vector = NDArray[np.float64]
 #: Four numbers (x, y, z, yaw or fx, fy, fz, tau_z) of a host: an array or a list of floats.
 Values = Vector | Sequence[float]
 log = logging.getLogger(__name__)
+_NO_SAFETY = [math.nan] * len(SAFETY_SIGNALS)
 
 
 @dataclass(slots=True)
@@ -201,6 +203,10 @@ class RunMonitor:
             float(out.running),
             controller.mass_estimate_kg,
         )
+        if controller.safety is not None:
+            values.extend(controller.safety.signals())
+        else:
+            values.extend(_NO_SAFETY)
         texts = _texts(time_s, out, controller, partner)
         if walking is not None:
             for part in (

@@ -16,6 +16,7 @@ import numpy as np
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import RELEASED, JoystickState
+from cocarry.safety.legs_status import LegsStatus
 from cocarry.scenario.builders import (
     build_controller,
     build_intention,
@@ -26,6 +27,8 @@ from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.dyad.hand_servo import HandServo
 from cocarry.simulation.dyad.table_body import TableBody
+from cocarry.simulation.fault_injector import FaultInjector
+from cocarry.simulation.faulty_solver import FaultySolver
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.run_monitor import RunMonitor
@@ -98,6 +101,15 @@ class DyadSimulator(SimulationHost):
             )
             self.regulator = BodyFollowsHandsRegulator(scenario.walking.regulator)
             self.walking_state = self.walker.state()
+        self.faults = FaultInjector(scenario.faults)
+        if self.walker is not None and self.faults.has("walking_solver_failure"):
+            failing = lambda: self.faults.walking_fails(self.time_s)  # noqa: E731
+            for holder in (self.walker.mpc, self.walker.orientation_qp):
+                holder.solver = FaultySolver(holder.solver, failing)
+        #: Why the run stopped early (a logged safe stop), None if it did not.
+        self.failure: str | None = None
+        self._walking_broken = False
+        self._frozen_at: tuple[list[float], list[float]] | None = None
         self.recorder = RunRecorder()
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
@@ -125,10 +137,21 @@ class DyadSimulator(SimulationHost):
     def step(self) -> None:
         """Advance one control tick and record it."""
         t = self.time_s
+        faults = self.faults
         force = self.sensor.read()
+        if faults:
+            faults.update(t)
+            force = faults.reading(t, force)
         if self.leader_device is not None:
             self.joystick = self.leader_device.read(t, self.observation())
-        out = self.controller.step(t, force, self.joystick)
+            if faults:
+                self.joystick = faults.joystick(t, self.joystick)
+        legs = None
+        if self.walking_state is not None:
+            com = self.walking_state.com_position
+            failed = self._walking_broken or self.walking_state.safe_stop
+            legs = LegsStatus((float(com[0]), float(com[1])), failed)
+        out = self.controller.step(t, force, self.joystick, legs)
         # Inside the host the hands' and the table's four numbers stay plain lists.
         pose = self.servo.step(out.position)
         vel, acc = self.servo.velocity, self.servo.acceleration
@@ -136,8 +159,10 @@ class DyadSimulator(SimulationHost):
         if self.partner is not None:
             grasp = GraspState(np.array(grasp_pose), np.array(grasp_vel))
             self.partner_wrench = self.partner.step(t, grasp, out.role)
+            if faults:
+                self.partner_wrench = self._partner_fault(t, grasp_pose, grasp_vel)
         self.true_wrench = self.table.robot_wrench(pose, acc, vel, self.partner_wrench)
-        self.sensor.push(self.true_wrench)
+        self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
 
         px, py, _, yaw = pose
         ux, uy = math.cos(yaw), math.sin(yaw)
@@ -149,7 +174,12 @@ class DyadSimulator(SimulationHost):
         ):
             # V.B: the body follows the hands; the pattern generator walks it there.
             reference = self.regulator.step((px, py, yaw), self.walking_state)
-            self.walking_state = self.walker.step(reference)
+            if not self._walking_broken:
+                try:
+                    self.walking_state = self.walker.step(reference)
+                except Exception as exc:  # any solver error: a defined safe stop, logged
+                    log.error("t=%.3f s: the walking generator raised %r: safe stop", t, exc)
+                    self._walking_broken = True
             robot_body = tuple(self.walking_state.com_position[:2].tolist())
         else:
             back = self._robot_offset
@@ -178,3 +208,33 @@ class DyadSimulator(SimulationHost):
         )
         self.step_index += 1
         self.done = m.finished(t, self.intention, self.leader_device)
+        safety = self.controller.safety
+        if safety is not None and safety.stop_requested and not self.done:
+            self.failure = f"safe stop at t = {t:.2f} s: the legs failed"
+            log.error("t=%.3f s: %s; the run ends", t, self.failure)
+            self.done = True
+
+    def _partner_fault(
+        self, time_s: float, grasp_pose: list[float], grasp_vel: list[float]
+    ) -> np.ndarray:
+        """The partner's wrench while frozen (holding the table where it is) or let go."""
+        state = self.faults.partner_state(time_s)
+        if state is None:
+            self._frozen_at = None
+            return self.partner_wrench
+        if state == "release":
+            return np.zeros(4)
+        if self._frozen_at is None:
+            self._frozen_at = ([float(v) for v in grasp_pose], [float(v) for v in grasp_vel])
+        h = self.scenario.human
+        x0 = self._frozen_at[0]
+        wrench = np.array(self.partner_wrench, dtype=float)
+        fx = h.stiffness_xy * (x0[0] - grasp_pose[0]) - h.damping_xy * grasp_vel[0]
+        fy = h.stiffness_xy * (x0[1] - grasp_pose[1]) - h.damping_xy * grasp_vel[1]
+        size = math.hypot(fx, fy)
+        if size > h.force_limit_n:
+            fx, fy = fx * h.force_limit_n / size, fy * h.force_limit_n / size
+        tz = h.stiffness_yaw * (x0[3] - grasp_pose[3]) - h.damping_yaw * grasp_vel[3]
+        wrench[0], wrench[1] = fx, fy
+        wrench[3] = min(max(tz, -h.torque_limit_nm), h.torque_limit_nm)
+        return wrench

@@ -66,11 +66,17 @@ class ForceSensor:
         s0, s1, s2, s3 = self._sigma
         v0, v1, v2, v3 = self._value
         a = self._alpha
-        self._value = [
+        new = [
             v0 + a * (x0 + s0 * n0 - v0),
             v1 + a * (x1 + s1 * n1 - v1),
             v2 + a * (x2 + s2 * n2 - v2),
             v3 + a * (x3 + s3 * n3 - v3),
         ]
-        self.value = np.array(self._value)
+        if not math.isfinite(new[0] + new[1] + new[2] + new[3]):
+            # A non-finite sample is reported as such, but never enters the filter's state:
+            # one NaN would otherwise keep the output NaN for the rest of the run.
+            self.value = np.full(4, math.nan)
+            return self.value
+        self._value = new
+        self.value = np.array(new)
         return self.value

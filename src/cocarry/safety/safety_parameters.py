@@ -1,0 +1,154 @@
+"""The safety supervisor's limits, each with where its value comes from.
+
+Sources (restated here so that the file stands alone):
+
+- ISO/TS 15066:2016, Annex A (power and force limiting): the quasi-static contact force a
+  person's hand and lower arm tolerate is 140 N (palm) to 160 N (forearm); the transient limit
+  is twice that. The speed that keeps a transient hand contact under its limit is
+  ``v = F / sqrt(mu k)``; with the hand's 75 N/mm, 0.6 kg and F = 280 N it is 1.35 m/s.
+  Our limits sit well below these, at about three times what a normal carry uses.
+- The normal carries shipped with cocarry (six scenarios, default seeds, dyad): the hands'
+  horizontal speed peaks at 0.47 m/s, their acceleration at 1.45 m/s^2, the yaw rate at
+  0.35 rad/s, the horizontal force at 21 N, and X stays 0.22-0.50 m from the robot's CoM.
+  Between two ticks the measured horizontal force changes by at most 0.53 N, and by at most
+  3.4 N over 0.05 s.
+- The walking pattern generator's own limits (walking.pattern_generator: 0.5 m/s forward,
+  0.3 m/s backward, 0.2 m/s sideways, 0.5 rad/s) bound what the legs can follow.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cocarry.errors import InvalidParameter
+from cocarry.parameters import Parameters, param
+
+
+@dataclass(frozen=True)
+class SafetyParameters(Parameters):
+    """Limits and checks of the safety supervisor (on by default; off: the paper's scheme)."""
+
+    enabled: bool = param(
+        True, "-", "supervise the admittance output; false reproduces the paper's scheme exactly"
+    )
+    max_speed_m_s: float = param(
+        0.6, "m/s", "the hands' horizontal speed (ISO/TS 15066 hand: 1.35)", gt=0.0, le=2.0
+    )
+    max_vertical_speed_m_s: float = param(0.3, "m/s", "the hands' vertical speed", gt=0.0, le=2.0)
+    max_yaw_rate_rad_s: float = param(0.6, "rad/s", "the hands' yaw rate", gt=0.0, le=5.0)
+    max_acceleration_m_s2: float = param(
+        2.0, "m/s^2", "the hands' horizontal and vertical acceleration", gt=0.0, le=20.0
+    )
+    max_yaw_acceleration_rad_s2: float = param(
+        3.0, "rad/s^2", "the hands' yaw acceleration", gt=0.0, le=50.0
+    )
+    reach_free_m: float = param(
+        0.55, "m", "X farther than this from the CoM: outward motion is slowed", gt=0.1, le=2.0
+    )
+    reach_max_m: float = param(
+        0.7, "m", "X never moves outward beyond this distance from the CoM", gt=0.1, le=2.0
+    )
+    walking_margin: float = param(
+        1.0,
+        "-",
+        "fraction of the walking generator's velocity limits Xd may use (the legs follow)",
+        gt=0.1,
+        le=1.0,
+    )
+    walking_acceleration_m_s2: float = param(
+        1.5, "m/s^2", "largest acceleration of Xd the legs can follow", gt=0.0, le=20.0
+    )
+    force_limit_n: float = param(
+        60.0,
+        "N",
+        "horizontal force the robot applies above which it only yields (ISO/TS 15066: 140)",
+        gt=0.0,
+        le=300.0,
+    )
+    force_release_n: float = param(
+        40.0, "N", "the force under which the robot may push again", gt=0.0, le=300.0
+    )
+    torque_limit_nm: float = param(
+        20.0, "N.m", "yaw torque above which the robot only yields", gt=0.0, le=200.0
+    )
+    recover_s: float = param(
+        0.5, "s", "a fault must have cleared this long before the robot engages again", ge=0.0
+    )
+    engage_ramp_s: float = param(
+        1.0,
+        "s",
+        "the force present at (re-)engagement is faded into the law over this time (bumpless)",
+        gt=0.0,
+        le=10.0,
+    )
+    fade_min_n: float = param(
+        2.0,
+        "N",
+        "a force at engagement under this (a torque under half of it in N.m) is sensor noise "
+        "(std 0.5 N) and is not faded in",
+        ge=0.0,
+        le=50.0,
+    )
+    tare_min_n: float = param(
+        0.5,
+        "N",
+        "a start-up offset smaller than this is sensor noise and not subtracted",
+        ge=0.0,
+        le=50.0,
+    )
+    tare_max_n: float = param(
+        50.0, "N", "a start-up offset larger than this is a faulty sensor", gt=0.0, le=500.0
+    )
+    step_window_s: float = param(
+        0.05, "s", "window of the step detector (spikes and bias steps)", gt=0.0, le=1.0
+    )
+    step_threshold_n: float = param(
+        8.0,
+        "N",
+        "a horizontal force change over the window beyond this is no interaction (normal: 3.4)",
+        gt=0.0,
+        le=500.0,
+    )
+    spike_max_s: float = param(
+        0.5,
+        "s",
+        "a step that has not returned after this long is a bias and is compensated",
+        gt=0.0,
+        le=10.0,
+    )
+    spike_return_n: float = param(
+        5.0, "N", "a step has returned when within this of its start", gt=0.0, le=100.0
+    )
+    stuck_s: float = param(
+        0.1, "s", "identical readings on every axis for this long: a stuck sensor", gt=0.0, le=10.0
+    )
+    release_load_fraction: float = param(
+        0.85,
+        "-",
+        "the robot carries more than this fraction of the weight: the partner has let go",
+        gt=0.5,
+        le=1.0,
+    )
+    release_s: float = param(
+        0.2, "s", "how long the weight must stay on the robot to call it a release", gt=0.0
+    )
+    safe_stop_end_s: float = param(
+        2.0,
+        "s",
+        "a walking failure lasting this long ends the run (logged safe stop)",
+        gt=0.0,
+        le=60.0,
+    )
+    event_release_s: float = param(
+        0.5, "s", "an intervention is logged as ended after this long inactive", ge=0.0, le=10.0
+    )
+
+    def validate(self) -> None:
+        if self.reach_max_m <= self.reach_free_m:
+            raise InvalidParameter(
+                "reach_max_m", self.reach_max_m, f"> reach_free_m = {self.reach_free_m}"
+            )
+        if self.force_release_n >= self.force_limit_n:
+            raise InvalidParameter(
+                "force_release_n", self.force_release_n, f"< force_limit_n = {self.force_limit_n}"
+            )

@@ -1,0 +1,296 @@
+"""The safety supervisor between the admittance output and the hands, on every host.
+
+It sits inside :class:`cocarry.scheme.carry_controller.CarryController`, so the dyad
+simulator, the MuJoCo humanoid and the live app are all supervised by the same object:
+
+1. the force reading is checked and cleaned (:class:`SensorMonitor`);
+2. the mode is chosen: engaged, compliant (force over the limit), hold (no usable force, or
+   the partner let go) or safe stop (the legs failed);
+3. Xd is kept within what the legs can follow (:class:`DesiredLimiter`), or set to X itself
+   when the robot must only yield;
+4. the force present when the law (re-)engages is faded in (a bumpless start);
+5. the law's new X is kept within the hands' speed, acceleration and reach
+   (:class:`MotionLimiter`).
+
+Every intervention is a log column (:data:`SAFETY_SIGNALS`) and an event logged when it
+starts and when it ends (:attr:`SafetySupervisor.events`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.control.axes import STANDARD_GRAVITY
+from cocarry.devices.joystick_state import JoystickState
+from cocarry.planning.desired_trajectory import DesiredTrajectory
+from cocarry.safety.desired_limiter import DesiredLimiter
+from cocarry.safety.intervention import Intervention, SafetyEvent
+from cocarry.safety.legs_status import LegsStatus
+from cocarry.safety.motion_limiter import MotionLimiter
+from cocarry.safety.safety_mode import SafetyMode
+from cocarry.safety.safety_parameters import SafetyParameters
+from cocarry.safety.sensor_monitor import SensorCheck, SensorMonitor
+from cocarry.walking.walking_parameters import WalkingParameters
+
+Vector = NDArray[np.float64]
+
+#: The supervisor's log columns, in the order of :meth:`SafetySupervisor.signals`.
+SAFETY_SIGNALS = (
+    "safety_mode",
+    "safety_speed_limit",
+    "safety_accel_limit",
+    "safety_reach_limit",
+    "safety_walking_limit",
+    "safety_force_limit",
+    "sensor_nan",
+    "sensor_stuck",
+    "sensor_spike",
+    "sensor_bias",
+    "sensor_bad_tare",
+    "partner_released",
+    "walking_failure",
+    "input_lost",
+    "engage_fade",
+    "reach",
+)
+
+_FLAGS = {
+    "safety_speed_limit": "the hands' speed or yaw rate clamped",
+    "safety_accel_limit": "the hands' acceleration clamped",
+    "safety_reach_limit": "outward motion slowed: X far from the body",
+    "safety_walking_limit": "Xd slowed to what the legs can follow",
+    "safety_force_limit": "force over the limit: yielding only, no push",
+    "sensor_nan": "non-finite force reading: hands held",
+    "sensor_stuck": "stuck force reading: hands held",
+    "sensor_spike": "force step beyond any interaction: held out",
+    "sensor_bias": "force bias step compensated",
+    "sensor_bad_tare": "start-up offset beyond the limit: never engaging",
+    "partner_released": "the partner let go: hands held",
+    "walking_failure": "the legs failed: safe stop, hands within reach",
+    "input_lost": "the leader's input device is lost",
+}
+
+
+class SafetySupervisor:
+    """Limits and checks between the law and the hands (see the module docstring).
+
+    Args:
+        params: Limits and thresholds.
+        period_s: Control period [s].
+        walking: The walking generator's parameters when the robot walks (their velocity
+            limits bound Xd); None: no legs to follow (Xd bounded by the hands' own limits).
+    """
+
+    def __init__(
+        self,
+        params: SafetyParameters,
+        period_s: float,
+        walking: WalkingParameters | None = None,
+    ) -> None:
+        self.params = p = params
+        self.period_s = period_s
+        self.sensor = SensorMonitor(params, period_s)
+        self.motion = MotionLimiter(params, period_s)
+        m = p.walking_margin
+        if walking is not None:
+            limits = (
+                m * walking.max_forward_velocity_m_s,
+                m * walking.max_backward_velocity_m_s,
+                m * walking.max_lateral_velocity_m_s,
+                m * walking.max_angular_velocity_rad_s,
+            )
+        else:
+            limits = (p.max_speed_m_s, p.max_speed_m_s, p.max_speed_m_s, p.max_yaw_rate_rad_s)
+        self.desired_limiter = DesiredLimiter(*limits, p.walking_acceleration_m_s2, period_s)
+        self.events: list[SafetyEvent] = []
+        release = round(p.event_release_s / period_s)
+        self.flags = {
+            name: Intervention(name, text, release, self.events) for name, text in _FLAGS.items()
+        }
+        self.mode = SafetyMode.STARTUP
+        self.stop_requested = False
+        self._mode_since = 0.0
+        self._clear_since: float | None = None
+        self._engaged_at = 0.0
+        self._fade_force = np.zeros(4)
+        self._fade = 0.0
+        self._weight_n = math.nan
+        self._share = 1.0
+        self._loaded_since: float | None = None
+        self._failed_since: float | None = None
+        self._over_force = False
+        self._check: SensorCheck | None = None
+
+    # ------------------------------------------------------------------ sensor
+    def measure(self, time_s: float, raw: Vector, taring: bool) -> SensorCheck:
+        """Check the reading (see :class:`SensorMonitor`); log its faults."""
+        check = self.sensor.check(time_s, raw, taring)
+        self._check = check
+        f = self.flags
+        f["sensor_nan"].update(time_s, check.non_finite)
+        f["sensor_stuck"].update(time_s, check.stuck)
+        f["sensor_spike"].update(time_s, check.spike)
+        f["sensor_bias"].update(time_s, check.bias_n > 0.0, f"{check.bias_n:.1f} N")
+        f["sensor_bad_tare"].update(time_s, check.bad_tare, f"tare {self.sensor.tare.tolist()}")
+        return check
+
+    # ------------------------------------------------------------------ engagement
+    def engage(
+        self, time_s: float, position: Vector, force: Vector, mass_kg: float, share: float
+    ) -> None:
+        """The law engages at ``position`` with ``force`` present: fade it in (bumpless)."""
+        self._weight_n = mass_kg * STANDARD_GRAVITY
+        self._share = share
+        self._reengage(time_s, position, force)
+        self.mode = SafetyMode.ENGAGED
+        if self.sensor.tare.any():
+            tare = ", ".join(f"{v:.2f}" for v in self.sensor.tare.tolist())
+            self.events.append(
+                SafetyEvent(time_s, "sensor_tare", True, f"offset ({tare}) subtracted")
+            )
+
+    def _reengage(self, time_s: float, position: Vector, force: Vector) -> None:
+        self._engaged_at = time_s
+        fade = np.array([force[0], force[1], 0.0, force[3]], dtype=float)
+        small = math.hypot(float(fade[0]), float(fade[1])) < self.params.fade_min_n
+        if small and abs(float(fade[3])) < 0.5 * self.params.fade_min_n:
+            fade[:] = 0.0
+        self._fade_force = fade
+        self.desired_limiter.reset(DesiredTrajectory.at_rest(position))
+
+    # ------------------------------------------------------------------ mode
+    def update(
+        self,
+        time_s: float,
+        position: Vector,
+        check: SensorCheck,
+        legs: LegsStatus | None,
+        joystick: JoystickState,
+        leading: bool,
+    ) -> bool:
+        """Choose this tick's mode; True when the planners must restart from X (re-engaging)."""
+        p = self.params
+        f = check.force
+        horizontal = math.hypot(float(f[0]), float(f[1]))
+        if self._over_force:
+            self._over_force = (
+                horizontal > p.force_release_n or abs(float(f[3])) > 0.67 * p.torque_limit_nm
+            )
+        else:
+            self._over_force = horizontal > p.force_limit_n or abs(float(f[3])) > p.torque_limit_nm
+        loaded = (
+            self._share < 1.0
+            and math.isfinite(self._weight_n)
+            and float(f[2]) > p.release_load_fraction * self._weight_n
+        )
+        if not loaded:
+            self._loaded_since = None
+        elif self._loaded_since is None:
+            self._loaded_since = time_s
+        released = self._loaded_since is not None and time_s - self._loaded_since >= p.release_s
+        failed = legs is not None and legs.failed
+        if failed:
+            if self._failed_since is None:
+                self._failed_since = time_s
+            if time_s - self._failed_since >= p.safe_stop_end_s and not self.stop_requested:
+                self.stop_requested = True
+                self.events.append(SafetyEvent(time_s, "run_stopped", True, "walking failure"))
+        else:
+            self._failed_since = None
+        if failed:
+            wanted = SafetyMode.SAFE_STOP
+        elif not check.valid or released:
+            wanted = SafetyMode.HOLD
+        elif self._over_force:
+            wanted = SafetyMode.COMPLIANT
+        else:
+            wanted = SafetyMode.ENGAGED
+        flags = self.flags
+        flags["safety_force_limit"].update(time_s, self._over_force, f"{horizontal:.1f} N")
+        flags["partner_released"].update(time_s, released, f"Fz {float(f[2]):.1f} N")
+        flags["walking_failure"].update(time_s, failed)
+        flags["input_lost"].update(time_s, leading and not joystick.connected)
+        restart = False
+        if wanted != SafetyMode.ENGAGED:
+            self._clear_since = None
+            self.mode = wanted
+        elif self.mode != SafetyMode.ENGAGED:
+            if self._clear_since is None:
+                self._clear_since = time_s
+            if time_s - self._clear_since >= p.recover_s:
+                self.mode = SafetyMode.ENGAGED
+                self._clear_since = None
+                self._reengage(time_s, position, f)
+                self.events.append(SafetyEvent(time_s, "reengaged", True, "bumpless"))
+                restart = True
+        return restart
+
+    # ------------------------------------------------------------------ law inputs and output
+    def desired(
+        self, time_s: float, planned: DesiredTrajectory, position: Vector
+    ) -> DesiredTrajectory:
+        """The Xd the law may use: the planner's within the legs' limits, or X when yielding."""
+        if self.mode == SafetyMode.ENGAGED:
+            out = self.desired_limiter.step(planned)
+            self.flags["safety_walking_limit"].update(time_s, self.desired_limiter.active)
+            return out
+        self.flags["safety_walking_limit"].update(time_s, False)
+        rest = DesiredTrajectory.at_rest(position)
+        self.desired_limiter.reset(rest)
+        return rest
+
+    def law_force(self, time_s: float, force: Vector) -> Vector:
+        """The force fed to the law: the one present at engagement faded in over a ramp."""
+        if self.mode != SafetyMode.ENGAGED:
+            self._fade = 0.0
+            return force
+        if not self._fade_force.any():
+            self._fade = 0.0
+            return force
+        s = min(max((time_s - self._engaged_at) / self.params.engage_ramp_s, 0.0), 1.0)
+        # A minimum-jerk fade from the force at engagement to the measured one.
+        weight = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+        self._fade = 1.0 - weight
+        if weight >= 1.0:
+            return force
+        return force - self._fade * self._fade_force
+
+    def limit(
+        self, time_s: float, position: Vector, velocity: Vector, legs: LegsStatus | None
+    ) -> tuple[Vector, Vector]:
+        """The law's new (X, dX) within the hands' limits."""
+        hold = self.mode in (SafetyMode.HOLD, SafetyMode.SAFE_STOP)
+        body = legs.body_xy if legs is not None else None
+        x, v = self.motion.step(position, velocity, body, hold)
+        m = self.motion
+        flags = self.flags
+        flags["safety_speed_limit"].update(time_s, m.speed)
+        flags["safety_accel_limit"].update(time_s, m.acceleration and not hold)
+        flags["safety_reach_limit"].update(time_s, m.reach, f"{m.reach_m:.2f} m")
+        return x, v
+
+    def start_hold(self, position: Vector) -> None:
+        """Before engagement: the hands are held where they are."""
+        self.motion.reset(position)
+
+    # ------------------------------------------------------------------ telemetry
+    def signals(self) -> list[float]:
+        """This tick's values of :data:`SAFETY_SIGNALS`."""
+        f = self.flags
+        check = self._check
+        values = [float(self.mode)]
+        for name in SAFETY_SIGNALS[1:10]:
+            values.append(float(f[name].active))
+        values[9] = check.bias_n if check is not None else 0.0
+        for name in SAFETY_SIGNALS[10:14]:
+            values.append(float(f[name].active))
+        values.append(self._fade)
+        values.append(self.motion.reach_m)
+        return values
+
+    def counts(self) -> dict[str, int]:
+        """Episodes of each intervention so far (for a run's summary)."""
+        return {name: flag.episodes for name, flag in self.flags.items()}

@@ -16,7 +16,7 @@ class MotionLimiter:
     """Limits the admittance output X, tick by tick, and says which limit acted.
 
     The law's new state is kept bit for bit when no limit acts. Otherwise the velocity is
-    clamped (acceleration first, then speed, then reach) and the position integrated from
+    clamped (speed, then reach, then acceleration) and the position integrated from
     the last command, so the law goes on from a state the hands can really take.
 
     Reach: beyond ``reach_free_m`` from the CoM the outward component of the velocity is
@@ -64,19 +64,6 @@ class MotionLimiter:
         last_x, last_v = self._position, self._velocity
         v = np.zeros(4) if hold else np.array(velocity, dtype=float)
         changed = hold
-        # Acceleration: horizontal as a vector, z and yaw on their own.
-        dv = v[:2] - last_v[:2]
-        size = math.hypot(float(dv[0]), float(dv[1]))
-        bound = p.max_acceleration_m_s2 * dt
-        accel = False
-        if size > bound:
-            v[:2] = last_v[:2] + dv * (bound / size)
-            accel = True
-        for axis, limit in ((2, p.max_acceleration_m_s2), (3, p.max_yaw_acceleration_rad_s2)):
-            change = v[axis] - last_v[axis]
-            if abs(change) > limit * dt:
-                v[axis] = last_v[axis] + math.copysign(limit * dt, change)
-                accel = True
         # Speed.
         speed = math.hypot(float(v[0]), float(v[1]))
         fast = speed > p.max_speed_m_s
@@ -103,6 +90,20 @@ class MotionLimiter:
                     v[0] -= (outward - allowed) * nx
                     v[1] -= (outward - allowed) * ny
                     reach = True
+        # Acceleration last, so that no limit above makes the hands jerk: horizontal as a
+        # vector, z and yaw on their own.
+        dv = v[:2] - last_v[:2]
+        size = math.hypot(float(dv[0]), float(dv[1]))
+        bound = p.max_acceleration_m_s2 * dt
+        accel = False
+        if size > bound:
+            v[:2] = last_v[:2] + dv * (bound / size)
+            accel = True
+        for axis, limit in ((2, p.max_acceleration_m_s2), (3, p.max_yaw_acceleration_rad_s2)):
+            change = v[axis] - last_v[axis]
+            if abs(change) > limit * dt:
+                v[axis] = last_v[axis] + math.copysign(limit * dt, change)
+                accel = True
         self.speed, self.acceleration, self.reach = fast, accel, reach
         if changed or fast or accel or reach:
             x = last_x + v * dt

@@ -10,9 +10,11 @@ class SafetyMode(IntEnum):
 
     ENGAGED: the law runs on the planner's Xd, within the limits. COMPLIANT: the force is
     over its limit; Xd is X itself, so the hands only yield (a damper), they never push.
-    HOLD: the force cannot be measured (NaN, stuck, bad tare) or the partner has let go: the
-    hands come to rest within the acceleration limit and stay. SAFE_STOP: the legs failed;
-    the hands come to rest within reach of the body, and the run ends after a while.
+    HOLD: the force cannot be measured (NaN, stuck, bad tare) for longer than the grace
+    time, or the partner has let go: a protective stop (ISO 10218-1 category 2), the hands
+    come to rest within the acceleration limit and stay (without a force measurement no
+    compliance is possible). SAFE_STOP: the legs failed; the hands only yield (as
+    COMPLIANT), never beyond the reach limit, and the run ends after ``safe_stop_end_s``.
     """
 
     STARTUP = -1

@@ -71,6 +71,13 @@ class SafetyParameters(Parameters):
     torque_limit_nm: float = param(
         20.0, "N.m", "yaw torque above which the robot only yields", gt=0.0, le=200.0
     )
+    sensor_grace_s: float = param(
+        0.05,
+        "s",
+        "an unusable reading shorter than this is bridged by the last good one (no hold)",
+        ge=0.0,
+        le=1.0,
+    )
     recover_s: float = param(
         0.5, "s", "a fault must have cleared this long before the robot engages again", ge=0.0
     )
@@ -118,6 +125,16 @@ class SafetyParameters(Parameters):
     )
     spike_return_n: float = param(
         5.0, "N", "a step has returned when within this of its start", gt=0.0, le=100.0
+    )
+    bias_steady_n: float = param(
+        4.0,
+        "N",
+        "a lasting step whose size changes less than this over its second half is a bias",
+        gt=0.0,
+        le=100.0,
+    )
+    bias_max_n: float = param(
+        50.0, "N", "a lasting step larger than this is never taken for a bias", gt=0.0, le=500.0
     )
     stuck_s: float = param(
         0.1, "s", "identical readings on every axis for this long: a stuck sensor", gt=0.0, le=10.0

@@ -27,7 +27,7 @@ from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.devices.joystick_state import JoystickState
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.safety.desired_limiter import DesiredLimiter
-from cocarry.safety.intervention import Intervention, SafetyEvent
+from cocarry.safety.intervention import Intervention, SafetyEvent, log
 from cocarry.safety.legs_status import LegsStatus
 from cocarry.safety.motion_limiter import MotionLimiter
 from cocarry.safety.safety_mode import SafetyMode
@@ -122,6 +122,7 @@ class SafetySupervisor:
         self._loaded_since: float | None = None
         self._failed_since: float | None = None
         self._over_force = False
+        self._invalid_since: float | None = None
         self._check: SensorCheck | None = None
 
     # ------------------------------------------------------------------ sensor
@@ -151,6 +152,7 @@ class SafetySupervisor:
             self.events.append(
                 SafetyEvent(time_s, "sensor_tare", True, f"offset ({tare}) subtracted")
             )
+            log.warning("t=%.3f s: safety: sensor tare, offset (%s) subtracted", time_s, tare)
 
     def _reengage(self, time_s: float, position: Vector, force: Vector) -> None:
         self._engaged_at = time_s
@@ -191,6 +193,13 @@ class SafetySupervisor:
         elif self._loaded_since is None:
             self._loaded_since = time_s
         released = self._loaded_since is not None and time_s - self._loaded_since >= p.release_s
+        if check.valid:
+            self._invalid_since = None
+        elif self._invalid_since is None:
+            self._invalid_since = time_s
+        unusable = (
+            self._invalid_since is not None and time_s - self._invalid_since >= p.sensor_grace_s
+        ) or check.bad_tare
         failed = legs is not None and legs.failed
         if failed:
             if self._failed_since is None:
@@ -202,7 +211,7 @@ class SafetySupervisor:
             self._failed_since = None
         if failed:
             wanted = SafetyMode.SAFE_STOP
-        elif not check.valid or released:
+        elif unusable or released:
             wanted = SafetyMode.HOLD
         elif self._over_force:
             wanted = SafetyMode.COMPLIANT
@@ -262,7 +271,7 @@ class SafetySupervisor:
         self, time_s: float, position: Vector, velocity: Vector, legs: LegsStatus | None
     ) -> tuple[Vector, Vector]:
         """The law's new (X, dX) within the hands' limits."""
-        hold = self.mode in (SafetyMode.HOLD, SafetyMode.SAFE_STOP)
+        hold = self.mode == SafetyMode.HOLD
         body = legs.body_xy if legs is not None else None
         x, v = self.motion.step(position, velocity, body, hold)
         m = self.motion

@@ -48,8 +48,11 @@ class SensorMonitor:
       noise never repeats) make the reading invalid; the last good value is reported.
     - A horizontal change over ``step_window_s`` larger than ``step_threshold_n`` is faster than
       any interaction through the table: the value from before the step is held. If the
-      reading returns within ``spike_max_s`` it was a spike; otherwise it is a bias step and
-      its size is compensated from then on (a second step back removes it again).
+      reading returns within ``spike_max_s`` it was a spike. If it stays, and stays put (its
+      size at the end within ``bias_steady_n`` of its size half-way, at most ``bias_max_n``),
+      it is a bias step: a sensor offset does not change as the hands move, a partner's
+      force does. Its size is compensated from then on (a second step back removes it).
+      A step that grows or fades is a real change of the interaction and is used as read.
 
     Args:
         params: The supervisor's parameters.
@@ -74,6 +77,9 @@ class SensorMonitor:
         self._have_good = False
         self._step_start: float | None = None
         self._step_before = (0.0, 0.0)
+        self._step_mid: tuple[float, float] | None = None
+        #: Steps judged to be real changes of the interaction, not sensor faults.
+        self.real_steps = 0
 
     @property
     def last_good(self) -> Vector:
@@ -143,13 +149,24 @@ class SensorMonitor:
             if elapsed >= p.step_window_s and math.hypot(fx - bx, fy - by) < p.spike_return_n:
                 self._end_step()
                 return None
+            if self._step_mid is None and elapsed >= 0.5 * p.spike_max_s:
+                self._step_mid = (fx - bx, fy - by)
             if elapsed >= p.spike_max_s:
-                # It stayed: a bias step of this size, compensated from now on.
-                self.bias[0] += fx - bx
-                self.bias[1] += fy - by
-                if math.hypot(self.bias[0], self.bias[1]) < p.spike_return_n:
-                    self.bias[:2] = 0.0
-                force[0], force[1] = bx, by
+                mx, my = self._step_mid if self._step_mid is not None else (fx - bx, fy - by)
+                dx, dy = fx - bx, fy - by
+                steady = math.hypot(dx - mx, dy - my) < p.bias_steady_n
+                if steady and math.hypot(dx, dy) <= p.bias_max_n:
+                    # It stayed, and it does not follow the motion as a partner's force would:
+                    # a bias step of this size, compensated from now on.
+                    self.bias[0] += dx
+                    self.bias[1] += dy
+                    if math.hypot(self.bias[0], self.bias[1]) < p.spike_return_n:
+                        self.bias[:2] = 0.0
+                    force[0], force[1] = bx, by
+                else:
+                    # A real change of the interaction (it grows or fades as the hands move):
+                    # the reading is used as it is.
+                    self.real_steps += 1
                 self._end_step()
                 return None
             return (bx, by)
@@ -165,6 +182,7 @@ class SensorMonitor:
 
     def _end_step(self) -> None:
         self._step_start = None
+        self._step_mid = None
         self._history.clear()
 
     def _verdict(

@@ -110,6 +110,7 @@ class DyadSimulator(SimulationHost):
         self.failure: str | None = None
         self._walking_broken = False
         self._frozen_at: tuple[list[float], list[float]] | None = None
+        self._partner_pause_s = 0.0
         self.recorder = RunRecorder()
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
@@ -158,9 +159,14 @@ class DyadSimulator(SimulationHost):
         grasp_pose, grasp_vel = self.table.partner_grasp(pose, vel)
         if self.partner is not None:
             grasp = GraspState(np.array(grasp_pose), np.array(grasp_vel))
-            self.partner_wrench = self.partner.step(t, grasp, out.role)
-            if faults:
-                self.partner_wrench = self._partner_fault(t, grasp_pose, grasp_vel)
+            state = faults.partner_state(t) if faults else None
+            if state is None:
+                self._frozen_at = None
+                # A partner who froze or let go resumes their plan where they left it.
+                self.partner_wrench = self.partner.step(t - self._partner_pause_s, grasp, out.role)
+            else:
+                self._partner_pause_s += self.period_s
+                self.partner_wrench = self._partner_fault(state, grasp_pose, grasp_vel)
         self.true_wrench = self.table.robot_wrench(pose, acc, vel, self.partner_wrench)
         self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
 
@@ -215,13 +221,13 @@ class DyadSimulator(SimulationHost):
             self.done = True
 
     def _partner_fault(
-        self, time_s: float, grasp_pose: list[float], grasp_vel: list[float]
+        self, state: str, grasp_pose: list[float], grasp_vel: list[float]
     ) -> np.ndarray:
-        """The partner's wrench while frozen (holding the table where it is) or let go."""
-        state = self.faults.partner_state(time_s)
-        if state is None:
-            self._frozen_at = None
-            return self.partner_wrench
+        """The partner's wrench while frozen (holding the table where it is) or let go.
+
+        Frozen: the arm's impedance (the human's own stiffness, damping and force limits) holds
+        the grasp where it was when the fault started; the vertical support goes on.
+        """
         if state == "release":
             return np.zeros(4)
         if self._frozen_at is None:

@@ -79,6 +79,7 @@ NUMERIC_COLUMNS: tuple[Column, ...] = (
     Column("safety_force_limit", "-", "1 while the force is over its limit (yield only)"),
     Column("sensor_nan", "-", "1 on a non-finite force reading"),
     Column("sensor_stuck", "-", "1 while the force reading is stuck"),
+    Column("sensor_dropout", "-", "1 while the force reading is exactly zero (no data)"),
     Column("sensor_spike", "-", "1 while a force step beyond any interaction is held out"),
     Column("sensor_bias", "N", "horizontal force bias compensated (0: none)"),
     Column("sensor_bad_tare", "-", "1 when the start-up offset is beyond its limit"),

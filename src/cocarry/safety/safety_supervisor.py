@@ -47,6 +47,7 @@ SAFETY_SIGNALS = (
     "safety_force_limit",
     "sensor_nan",
     "sensor_stuck",
+    "sensor_dropout",
     "sensor_spike",
     "sensor_bias",
     "sensor_bad_tare",
@@ -63,8 +64,9 @@ _FLAGS = {
     "safety_reach_limit": "outward motion slowed: X far from the body",
     "safety_walking_limit": "Xd slowed to what the legs can follow",
     "safety_force_limit": "force over the limit: yielding only, no push",
-    "sensor_nan": "non-finite force reading: hands held",
-    "sensor_stuck": "stuck force reading: hands held",
+    "sensor_nan": "non-finite force reading: bridged by the last good one, then hands held",
+    "sensor_stuck": "stuck force reading: bridged, then hands held",
+    "sensor_dropout": "no force data (zeros): bridged, then hands held",
     "sensor_spike": "force step beyond any interaction: held out",
     "sensor_bias": "force bias step compensated",
     "sensor_bad_tare": "start-up offset beyond the limit: never engaging",
@@ -133,6 +135,7 @@ class SafetySupervisor:
         f = self.flags
         f["sensor_nan"].update(time_s, check.non_finite)
         f["sensor_stuck"].update(time_s, check.stuck)
+        f["sensor_dropout"].update(time_s, check.dropout)
         f["sensor_spike"].update(time_s, check.spike)
         f["sensor_bias"].update(time_s, check.bias_n > 0.0, f"{check.bias_n:.1f} N")
         f["sensor_bad_tare"].update(time_s, check.bad_tare, f"tare {self.sensor.tare.tolist()}")
@@ -291,10 +294,10 @@ class SafetySupervisor:
         f = self.flags
         check = self._check
         values = [float(self.mode)]
-        for name in SAFETY_SIGNALS[1:10]:
+        for name in SAFETY_SIGNALS[1:11]:
             values.append(float(f[name].active))
-        values[9] = check.bias_n if check is not None else 0.0
-        for name in SAFETY_SIGNALS[10:14]:
+        values[10] = check.bias_n if check is not None else 0.0
+        for name in SAFETY_SIGNALS[11:15]:
             values.append(float(f[name].active))
         values.append(self._fade)
         values.append(self.motion.reach_m)

@@ -24,6 +24,7 @@ class SensorCheck:
         valid: False while the measurement cannot be used at all (NaN, stuck, bad tare).
         non_finite: A NaN or inf reading this tick.
         stuck: Identical readings on every axis for ``stuck_s``.
+        dropout: The reading is exactly zero on every axis (no data).
         spike: A step beyond any interaction is being held out.
         bias_n: The horizontal bias compensated now [N].
         bad_tare: The start-up offset is beyond ``tare_max_n``.
@@ -33,6 +34,7 @@ class SensorCheck:
     valid: bool
     non_finite: bool
     stuck: bool
+    dropout: bool
     spike: bool
     bias_n: float
     bad_tare: bool
@@ -96,6 +98,9 @@ class SensorMonitor:
         values = [float(v) for v in np.asarray(raw, dtype=float).reshape(-1)]
         if len(values) != 4 or not all(math.isfinite(v) for v in values):
             return self._verdict(False, non_finite=True)
+        if values == [0.0, 0.0, 0.0, 0.0]:
+            # Exact zeros on every axis: no real sensor with noise reads that (a dropout).
+            return self._verdict(False, dropout=True)
         if values == self._last_raw:
             self._same += 1
         else:
@@ -186,13 +191,19 @@ class SensorMonitor:
         self._history.clear()
 
     def _verdict(
-        self, valid: bool, non_finite: bool = False, stuck: bool = False, spike: bool = False
+        self,
+        valid: bool,
+        non_finite: bool = False,
+        stuck: bool = False,
+        spike: bool = False,
+        dropout: bool = False,
     ) -> SensorCheck:
         return SensorCheck(
             force=self._last_good.copy(),
             valid=valid,
             non_finite=non_finite,
             stuck=stuck,
+            dropout=dropout,
             spike=spike,
             bias_n=math.hypot(float(self.bias[0]), float(self.bias[1])),
             bad_tare=self.bad_tare,

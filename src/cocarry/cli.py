@@ -17,6 +17,22 @@ from cocarry.scenario.scenario import FOLLOWERS
 log = logging.getLogger("cocarry")
 
 
+def _count(minimum: int) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum``, with a one-line error otherwise."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{value} is invalid: allowed an integer >= {minimum}")
+        return value
+
+    parse.__name__ = f"integer >= {minimum}"
+    return parse
+
+
 def _progress(label: str, quiet: bool) -> Callable[[float], None] | None:
     if quiet:
         return None
@@ -187,6 +203,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"cocarry {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help="log events (INFO)")
+    parser.add_argument(
+        "--debug", action="store_true", help="show the Python traceback of an error"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     def common(p: argparse.ArgumentParser) -> None:
@@ -197,7 +216,9 @@ def build_parser() -> argparse.ArgumentParser:
             help=f"shipped scenario name or TOML file (default: {DEFAULT_SCENARIO}); "
             "see `cocarry scenarios`",
         )
-        p.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
+        p.add_argument(
+            "--seed", type=_count(0), default=None, help="seed >= 0 (default: the scenario's)"
+        )
         p.add_argument("--backend", default="dyad", choices=["dyad", "mujoco"], help="simulator")
         p.add_argument("--out", type=Path, default=None, help="output folder")
         p.add_argument("--no-figures", action="store_true", help="skip the figures")
@@ -218,7 +239,9 @@ def build_parser() -> argparse.ArgumentParser:
         "evaluate", help="passive, proactive and oracle over a population of simulated partners"
     )
     common(p_eval)
-    p_eval.add_argument("--partners", type=int, default=20, help="how many partners (default 20)")
+    p_eval.add_argument(
+        "--partners", type=_count(1), default=20, help="how many partners, >= 1 (default 20)"
+    )
     p_eval.set_defaults(func=cmd_evaluate, seed=0)
 
     p_plot = sub.add_parser("plot", help="draw the figures of a saved log")
@@ -253,11 +276,28 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except CocarryError as exc:
+        if args.debug:
+            raise
         print(f"cocarry: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("cocarry: interrupted", file=sys.stderr)
         return 130
+    except OSError as exc:
+        if args.debug:
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"cocarry: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # the CLI never shows a traceback unless asked (--debug)
+        if args.debug:
+            raise
+        print(
+            f"cocarry: internal error: {type(exc).__name__}: {exc} (run with --debug for the "
+            "traceback, and please report it)",
+            file=sys.stderr,
+        )
+        return 1
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import math
 import operator
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -45,7 +46,10 @@ def parse_condition(text: str) -> list[tuple[str, Callable[[float, float], bool]
                 + ", ".join(OPERATOR_SIGNALS)
                 + ", OP in >=, <=, >, <",
             )
-        clauses.append((match.group(1), _COMPARISONS[match.group(2)], float(match.group(3))))
+        number = float(match.group(3))
+        if not math.isfinite(number):
+            raise InvalidParameter("until", text, f"a finite number in {part.strip()!r}")
+        clauses.append((match.group(1), _COMPARISONS[match.group(2)], number))
     return clauses
 
 

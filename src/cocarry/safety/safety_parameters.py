@@ -136,6 +136,13 @@ class SafetyParameters(Parameters):
     bias_max_n: float = param(
         50.0, "N", "a lasting step larger than this is never taken for a bias", gt=0.0, le=500.0
     )
+    plausible_max_n: float = param(
+        200.0,
+        "N",
+        "a horizontal reading above this is a sensor fault (ISO/TS 15066 hand, transient: 280)",
+        gt=0.0,
+        le=1000.0,
+    )
     stuck_s: float = param(
         0.1, "s", "identical readings on every axis for this long: a stuck sensor", gt=0.0, le=10.0
     )

@@ -55,6 +55,7 @@ class SensorMonitor:
       it is a bias step: a sensor offset does not change as the hands move, a partner's
       force does. Its size is compensated from then on (a second step back removes it).
       A step that grows or fades is a real change of the interaction and is used as read.
+    - A horizontal reading above ``plausible_max_n`` is invalid however long it lasts.
 
     Args:
         params: The supervisor's parameters.
@@ -96,6 +97,7 @@ class SensorMonitor:
             taring: The robot holds the object alone at rest (the tare window).
         """
         values = [float(v) for v in np.asarray(raw, dtype=float).reshape(-1)]
+        p = self.params
         if len(values) != 4 or not all(math.isfinite(v) for v in values):
             return self._verdict(False, non_finite=True)
         if values == [0.0, 0.0, 0.0, 0.0]:
@@ -117,6 +119,20 @@ class SensorMonitor:
         if self.bad_tare:
             return self._verdict(False)
         force = reading - self.tare - self.bias
+        if math.hypot(float(force[0]), float(force[1])) > p.plausible_max_n and not taring:
+            # No one carrying a table pushes this hard: a sensor fault, whatever its length.
+            # Bridged by the value from before it like a spike, then invalid.
+            if self._step_start is None:
+                before = self._history[0] if self._history else tuple(self._last_good[:2])
+                self._step_start = time_s
+                self._step_before = (float(before[0]), float(before[1]))
+            if time_s - self._step_start < p.spike_max_s:
+                held = self._last_good.copy()
+                held[0], held[1] = self._step_before
+                held[2] = force[2]
+                self._last_good = held
+                return self._verdict(True, spike=True)
+            return self._verdict(False, spike=True)
         if not taring:
             held = self._steps(time_s, force)
             if held is not None:

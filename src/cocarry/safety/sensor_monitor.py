@@ -127,10 +127,10 @@ class SensorMonitor:
                 self._step_start = time_s
                 self._step_before = (float(before[0]), float(before[1]))
             if time_s - self._step_start < p.spike_max_s:
-                held = self._last_good.copy()
-                held[0], held[1] = self._step_before
-                held[2] = force[2]
-                self._last_good = held
+                bridged = self._last_good.copy()
+                bridged[0], bridged[1] = self._step_before
+                bridged[2] = force[2]
+                self._last_good = bridged
                 return self._verdict(True, spike=True)
             return self._verdict(False, spike=True)
         if not taring:

@@ -36,8 +36,8 @@ def goal_reachable(
         ys += [wall.start[1], wall.end[1]]
     x0, x1 = min(xs) - MARGIN_M, max(xs) + MARGIN_M
     y0, y1 = min(ys) - MARGIN_M, max(ys) + MARGIN_M
-    nx = int(math.ceil((x1 - x0) / GRID_M)) + 1
-    ny = int(math.ceil((y1 - y0) / GRID_M)) + 1
+    nx = math.ceil((x1 - x0) / GRID_M) + 1
+    ny = math.ceil((y1 - y0) / GRID_M) + 1
     if nx * ny > 400_000:
         return True  # too large a floor to check cheaply: left to the run
     free = np.zeros((nx, ny), dtype=bool)

@@ -69,7 +69,7 @@ class FaultInjector:
     def _active(self, kind: str, time_s: float) -> list[Fault]:
         return [f for f in self.faults if f.kind == kind and f.active(time_s)]
 
-    def raw_wrench(self, time_s: float, wrench: Sequence[float]) -> list[float]:
+    def raw_wrench(self, time_s: float, wrench: Sequence[float] | Vector) -> list[float]:
         """The wrench (fx, fy, fz, tau_z) that enters the sensor, with NaN, spikes and bias."""
         out = [float(v) for v in wrench]
         for fault in self.faults:

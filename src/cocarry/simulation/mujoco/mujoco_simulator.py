@@ -21,9 +21,13 @@ from cocarry.analysis.run_log import RunRecorder
 from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import RELEASED, JoystickState
+from cocarry.errors import CocarryError
+from cocarry.safety.legs_status import LegsStatus
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.dyad.force_sensor import ForceSensor
+from cocarry.simulation.fault_injector import FaultInjector
+from cocarry.simulation.faulty_solver import FaultySolver
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
@@ -175,6 +179,20 @@ class MujocoSimulator(SimulationHost):
             dataclasses.replace(p.regulator, hands_offset_m=float(hands_offset))
         )
         self.walking_state: WalkingState = self.walking.state()
+        # Fault injection (issue 12): the same hooks as the dyad's, at the same places.
+        self.faults = FaultInjector(scenario.faults)
+        for fault in scenario.faults:
+            if fault.kind in ("partner_freeze", "partner_release"):
+                raise CocarryError(
+                    f"fault kind {fault.kind!r} is not available on the mujoco backend yet "
+                    "(its partner's hands are being remodelled); use --backend dyad"
+                )
+        if self.faults.has("walking_solver_failure"):
+            failing = lambda: self.faults.walking_fails(self.time_s)  # noqa: E731
+            for holder in (self.walking.mpc, self.walking.orientation_qp):
+                holder.solver = FaultySolver(holder.solver, failing)
+        self._walking_broken = False
+        self._last_finite_force = np.zeros(3)
         robot_mass = float(np.sum(host.robot.model.body_mass))
         self.stabilizer = ComStabilizer(p.balance, robot_mass, self._com_height_m, self.period_s)
         self.foot_force = FootForceDifferenceControl(p.foot_force, self.period_s)
@@ -248,15 +266,25 @@ class MujocoSimulator(SimulationHost):
             side: self._fed_back_foot(side.value) for side in (FootSide.LEFT, FootSide.RIGHT)
         }
         touchdowns = self.walking.touchdowns
-        state = self.walking.step(
-            reference, measured_feet if self.parameters.footstep_feedback else None
-        )
+        state = self.walking_state
+        if not self._walking_broken:
+            try:
+                state = self.walking.step(
+                    reference, measured_feet if self.parameters.footstep_feedback else None
+                )
+            except Exception as exc:  # any solver error: a defined safe stop, logged
+                log.error("the walking generator raised %r: safe stop", exc)
+                self._walking_broken = True
         if self.parameters.footstep_feedback and self.walking.touchdowns != touchdowns:
             self._reanchor_ik(measured_feet)
         self.walking_state = state
         mujoco.mj_subtreeVel(host.model, data)
         # the measured (low-passed) wrench, at the measured X
         force = np.array([*self.sensor.value[:3]])
+        if np.all(np.isfinite(force)):
+            self._last_finite_force = force
+        else:  # a faulty reading (issue 12): the balance uses the last finite one
+            force = self._last_finite_force
         wrench = host.last_wrench
         position_x = wrench.position_x_world if wrench is not None else np.asarray(hands_target[:3])
         com_xy = self.stabilizer.step(
@@ -337,9 +365,18 @@ class MujocoSimulator(SimulationHost):
             clock = now
 
         force = self.sensor.read()
+        faults = self.faults
+        if faults:
+            faults.update(t)
+            force = faults.reading(t, force)
         if self.leader_device is not None:
             self.joystick = self.leader_device.read(t, self.observation())
-        out = self.controller.step(t, force, self.joystick)
+            if faults:
+                self.joystick = faults.joystick(t, self.joystick)
+        com = self.walking_state.com_position
+        failed = self._walking_broken or self.walking_state.safe_stop
+        legs = LegsStatus((float(com[0]), float(com[1])), failed)
+        out = self.controller.step(t, force, self.joystick, legs)
         lap("controller")
         self._walk(out.position, out.desired.velocity)
         # after the walking step: a re-anchoring of the IK's frame at this tick's touchdown is
@@ -363,7 +400,7 @@ class MujocoSimulator(SimulationHost):
         clock = time.perf_counter()
         assert host.last_wrench is not None  # set by every host step
         self.true_wrench = host.last_wrench.planar()
-        self.sensor.push(self.true_wrench)
+        self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
 
         pose = self.hands_pose()
         grasp = self.grasp_state()
@@ -400,6 +437,9 @@ class MujocoSimulator(SimulationHost):
         self.step_index += 1
         if self.monitor.finished(t, self.intention, self.leader_device):
             self.done = True
+        safety = self.controller.safety
+        if safety is not None and safety.stop_requested and not self.done:
+            self._fail(t, "safe stop: the legs failed")
         lap("other")
         for name, value in marks.items():
             self.timings_s[name] += value

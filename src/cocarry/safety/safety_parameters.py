@@ -11,7 +11,8 @@ Sources (restated here so that the file stands alone):
   horizontal speed peaks at 0.47 m/s, their acceleration at 1.45 m/s^2, the yaw rate at
   0.35 rad/s, the horizontal force at 21 N, and X stays 0.22-0.50 m from the robot's CoM.
   Between two ticks the measured horizontal force changes by at most 0.53 N, and by at most
-  3.4 N over 0.05 s.
+  3.4 N over 0.05 s. On the MuJoCo humanoid (straight_walk, the wrist sensors of a walking
+  robot) it changes by up to 12.6 N over 0.1 s, and the hands accelerate up to 9 m/s^2.
 - The walking pattern generator's own limits (walking.pattern_generator: 0.5 m/s forward,
   0.3 m/s backward, 0.2 m/s sideways, 0.5 rad/s) bound what the legs can follow.
 """
@@ -107,12 +108,13 @@ class SafetyParameters(Parameters):
         50.0, "N", "a start-up offset larger than this is a faulty sensor", gt=0.0, le=500.0
     )
     step_window_s: float = param(
-        0.05, "s", "window of the step detector (spikes and bias steps)", gt=0.0, le=1.0
+        0.1, "s", "window of the step detector (spikes and bias steps)", gt=0.0, le=1.0
     )
     step_threshold_n: float = param(
-        8.0,
+        16.0,
         "N",
-        "a horizontal force change over the window beyond this is no interaction (normal: 3.4)",
+        "a horizontal force change over the window beyond this is no interaction (normal: "
+        "5 on the dyad, 12.6 on the walking humanoid)",
         gt=0.0,
         le=500.0,
     )

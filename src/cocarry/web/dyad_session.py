@@ -193,7 +193,12 @@ class DyadSession(LiveSession):
             "intention": belief,
             "human_intent": intention if human_role == "leader" else f"follow ({human_role})",
             "collision": bool(v("collision_table") or v("collision_robot") or v("collision_human")),
+            "collisions": self.sim.collisions,
             "in_goal": bool(v("in_goal")),
+            # The start-up wait: the robot weighs the table, then the admittance engages.
+            "engaged": self._row is not None and bool(v("running")),
+            "startup_left_s": max(0.0, self.scenario.control.startup_s - self.time_s),
+            "safety_mode": _finite(v("safety_mode")) if self._row is not None else -1.0,
         }
 
     def telemetry(self) -> dict[str, float | str]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import threading
 import time
 from collections.abc import Callable
 from typing import Any
@@ -63,6 +64,7 @@ class LiveRun:
         self._leadership_held = False
         self.last_state = JoystickState(connected=False)
         self.log = self._log_factory(self.scenario, self.mode)
+        self._closing: list[threading.Thread] = []
         self.session.load(self.scenario, self.mode)
         self._robot_leads = self.session.robot_leads
 
@@ -118,7 +120,7 @@ class LiveRun:
             self.session.load(scenario, mode)
         except CocarryError as exc:
             raise InvalidMessage(str(exc)) from None
-        self.log.close()
+        self._close_in_background(self.log)
         self.scenario, self.mode = scenario, mode
         self.running = False
         self.keyboard.reset()
@@ -159,9 +161,20 @@ class LiveRun:
         return out
 
     def close(self) -> None:
-        """Close the run log and the session."""
+        """Close the run log and the session; wait for the logs closing in the background."""
         self.log.close()
+        for thread in self._closing:
+            thread.join()
+        self._closing.clear()
         self.session.close()
+
+    def _close_in_background(self, log: SessionLog) -> None:
+        """Close a finished run's log off the event loop: joining its parts can take seconds,
+        and the real-time loop must not miss a tick for it."""
+        self._closing = [t for t in self._closing if t.is_alive()]
+        thread = threading.Thread(target=log.close, name="close-session-log", daemon=True)
+        thread.start()
+        self._closing.append(thread)
 
     def _set_robot_leads(self, robot_leads: bool) -> None:
         if robot_leads == self.session.robot_leads:

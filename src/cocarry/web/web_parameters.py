@@ -31,7 +31,13 @@ class WebParameters(Parameters):
     max_messages_per_s: int = param(
         200, "1/s", "messages of one client beyond this rate are dropped", ge=10, le=10000
     )
-    max_clients: int = param(32, "-", "simultaneous pages (spectators included)", ge=1, le=1000)
+    max_clients: int = param(
+        32,
+        "-",
+        "simultaneous pages; one is kept for the page with the token (spectators: one fewer)",
+        ge=2,
+        le=1000,
+    )
     footstep_history: int = param(40, "-", "footsteps sent to the page", ge=0, le=1000)
 
     def validate(self) -> None:

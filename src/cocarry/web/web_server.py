@@ -167,8 +167,36 @@ class WebServer:
 
     # -- websocket -----------------------------------------------------------------------
 
+    def _check_origin(self, request: web.Request) -> None:
+        """Refuse a websocket from another site (cross-site hijacking) or for another host.
+
+        The Host header must name the served address (any address when bound to all
+        interfaces) and port; a browser's Origin, when sent, must be that same host.
+        """
+        host = request.headers.get("Host", "")
+        name, _, port = host.rpartition(":")
+        if not name or port != str(self.port):
+            raise web.HTTPForbidden(text=f"unexpected Host {host!r}")
+        name = name.strip("[]")
+        bound = self.parameters.host
+        if bound not in ("0.0.0.0", "::", ""):
+            loopback = is_loopback(bound) and is_loopback(name)
+            if name != bound and not loopback:
+                raise web.HTTPForbidden(text=f"unexpected Host {host!r}")
+        origin = request.headers.get("Origin")
+        if origin is not None and origin not in (f"http://{host}", f"https://{host}"):
+            logger.warning("refused a websocket from origin %r (served as %s)", origin, host)
+            raise web.HTTPForbidden(text=f"cross-origin websocket refused: {origin!r}")
+
     async def _websocket(self, request: web.Request) -> web.StreamResponse:
-        if len(self._clients) >= self.parameters.max_clients:
+        self._check_origin(request)
+        token = request.query.get("token")
+        wants_control = token is not None and self.token.matches(token)
+        spectators = sum(1 for c in self._clients if not c.controller)
+        # One slot is kept for the page with the token: spectators never take it.
+        if len(self._clients) >= self.parameters.max_clients or (
+            not wants_control and spectators >= self.parameters.max_clients - 1
+        ):
             raise web.HTTPServiceUnavailable(text="too many pages")
         ws = web.WebSocketResponse(
             max_msg_size=self.parameters.max_frame_bytes, heartbeat=1.0, compress=False

@@ -13,19 +13,32 @@ window.cocarry = state; // for tests and curious users
 const $ = (id) => document.getElementById(id);
 const HISTORY_S = 20;
 
+function showMessage(text) {
+  $("message").textContent = text;
+  $("message").hidden = !text;
+}
+
 function connect() {
   const proto = window.location.protocol === "https:" ? "wss:" : "ws:";
-  const ws = new WebSocket(`${proto}//${window.location.host}/ws`);
+  // The token in the address lets the controlling page use the slot kept for it.
+  const query = token ? `?token=${encodeURIComponent(token)}` : "";
+  const ws = new WebSocket(`${proto}//${window.location.host}/ws${query}`);
   state.ws = ws;
+  let opened = false;
   ws.onopen = () => {
+    opened = true;
     $("connection").textContent = "connected";
     $("connection").className = "badge on";
+    showMessage("");
     if (token) send({ type: "hello", token });
   };
-  ws.onclose = () => {
-    $("connection").textContent = "disconnected";
+  ws.onclose = (event) => {
+    $("connection").textContent = opened ? "disconnected" : "refused";
     $("connection").className = "badge off";
     setRole("spectator");
+    showMessage(opened
+      ? `Disconnected from the server (code ${event.code}); the robot stops. Reconnecting...`
+      : "The server refused this page (too many pages open, or opened from another address). Retrying...");
     setTimeout(connect, 1000);
   };
   ws.onmessage = (event) => handle(JSON.parse(event.data));
@@ -64,6 +77,7 @@ function handle(message) {
   } else if (message.type === "demoted") {
     setRole("spectator");
     $("errors").textContent = message.reason;
+    showMessage(`You are now a spectator: ${message.reason}.`);
   } else if (message.type === "error") {
     $("errors").textContent = `server: ${message.reason}`;
   }
@@ -207,6 +221,17 @@ function drawView() {
     ctx.beginPath(); ctx.moveTo(T.px(x1), T.py(y1)); ctx.lineTo(T.px(x2), T.py(y2)); ctx.stroke();
   }
   ctx.lineWidth = 1;
+  if (scene.goal) {
+    const [gx0, gy0, gx1, gy1] = scene.goal;
+    ctx.fillStyle = frame && frame.in_goal ? "rgba(46,125,50,0.25)" : "rgba(46,125,50,0.10)";
+    ctx.strokeStyle = "#2e7d32";
+    ctx.setLineDash([6, 4]);
+    ctx.fillRect(T.px(gx0), T.py(gy1), (gx1 - gx0) * T.scale, (gy1 - gy0) * T.scale);
+    ctx.strokeRect(T.px(gx0), T.py(gy1), (gx1 - gx0) * T.scale, (gy1 - gy0) * T.scale);
+    ctx.setLineDash([]);
+    ctx.fillStyle = "#2e7d32";
+    ctx.fillText("goal", T.px(gx0) + 4, T.py(gy1) + 12);
+  }
   for (const door of scene.doors || []) {
     ctx.fillStyle = "#81c784";
     ctx.beginPath(); ctx.arc(T.px(door.x), T.py(door.y), 4, 0, 2 * Math.PI); ctx.fill();
@@ -220,9 +245,24 @@ function drawView() {
   for (const [x, y, yaw, side] of frame.footsteps || []) {
     drawRect(ctx, T, { x, y, yaw }, 0.24, 0.13, side === "left" ? "rgba(21,101,192,0.25)" : "rgba(21,101,192,0.45)");
   }
-  drawRect(ctx, T, frame.table, scene.table.length, scene.table.width, "rgba(188,143,105,0.8)");
+  drawRect(ctx, T, frame.table, scene.table.length, scene.table.width,
+    frame.collision ? "rgba(198,40,40,0.85)" : "rgba(188,143,105,0.8)");
   drawPose(ctx, T, frame.human, "#ef6c00", 0.2);
   drawPose(ctx, T, frame.robot, "#1565c0", 0.22);
+  if (frame.collision) {
+    ctx.fillStyle = "#c62828";
+    ctx.font = "bold 16px sans-serif";
+    ctx.fillText("COLLISION with a wall", 10, 22);
+    ctx.font = "10px sans-serif";
+  }
+  if (!frame.engaged) {
+    ctx.fillStyle = "rgba(255,255,255,0.8)";
+    ctx.fillRect(0, canvas.height - 34, canvas.width, 34);
+    ctx.fillStyle = "#37474f";
+    ctx.font = "14px sans-serif";
+    ctx.fillText(`Start-up: the robot weighs the table, hold still (${frame.startup_left_s.toFixed(1)} s left)`, 10, canvas.height - 12);
+    ctx.font = "10px sans-serif";
+  }
 }
 
 function drawPlot(canvasId, series, colors, labels) {
@@ -275,12 +315,19 @@ function updateText() {
   bar("robot-bar", f.force_robot_frontal, 40);
   bar("human-bar", f.force_human_frontal, 40);
   $("intention").textContent = f.intention;
+  $("collisions").textContent = String(f.collisions);
+  $("goal-state").textContent = f.in_goal ? "table in the goal" : "not yet";
+  $("safety").textContent = SAFETY_MODES[String(f.safety_mode)] || "off";
   $("human-intent").textContent = f.human_intent;
   const loop = f.loop || {};
   if (loop.budget_mean !== undefined) {
     $("loop-stats").textContent = `loop budget used: mean ${(100 * loop.budget_mean).toFixed(1)} %, p99 ${(100 * loop.budget_p99).toFixed(1)} %; frames received: ${state.fps.toFixed(1)} /s; ${f.running ? "running" : "paused"}`;
   }
 }
+
+const SAFETY_MODES = {
+  "-1": "start-up", "0": "engaged", "1": "yielding (force limit)", "2": "holding (sensor or grasp lost)", "3": "safe stop (legs)",
+};
 
 function render() {
   pollGamepad();

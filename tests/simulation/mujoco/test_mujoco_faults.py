@@ -38,5 +38,5 @@ def test_spike_nan_and_a_walking_failure_on_the_humanoid_stay_within_the_limits(
 
 
 def test_partner_faults_are_refused_on_the_humanoid_with_a_clear_error() -> None:
-    with pytest.raises(CocarryError, match="partner_release.*dyad"):
+    with pytest.raises(CocarryError, match=r"partner_release.*dyad"):
         MujocoSimulator(_scenario(Fault(kind="partner_release", start_s=3.0, duration_s=1.0)))

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+import heapq
 import math
-from collections import deque
 
 import numpy as np
 
@@ -40,24 +40,28 @@ def goal_reachable(
     ny = math.ceil((y1 - y0) / GRID_M) + 1
     if nx * ny > 400_000:
         return True  # too large a floor to check cheaply: left to the run
-    free = np.zeros((nx, ny), dtype=bool)
-    for i in range(nx):
-        for j in range(ny):
-            free[i, j] = not world.circle_hits((x0 + i * GRID_M, y0 + j * GRID_M), radius_m)
+
+    def free(i: int, j: int) -> bool:
+        return not world.circle_hits((x0 + i * GRID_M, y0 + j * GRID_M), radius_m)
+
     si = round((start[0] - x0) / GRID_M)
     sj = round((start[1] - y0) / GRID_M)
-    if not free[si, sj]:
+    if not free(si, sj):
         return False
-    seen = np.zeros_like(free)
+    # Best first toward the goal's centre: a reachable goal is found after few cells.
+    gx, gy = 0.5 * (goal_min[0] + goal_max[0]), 0.5 * (goal_min[1] + goal_max[1])
+    seen = np.zeros((nx, ny), dtype=bool)
     seen[si, sj] = True
-    queue = deque([(si, sj)])
-    while queue:
-        i, j = queue.popleft()
+    frontier = [(0.0, si, sj)]
+    while frontier:
+        _, i, j = heapq.heappop(frontier)
         x, y = x0 + i * GRID_M, y0 + j * GRID_M
         if goal_min[0] <= x <= goal_max[0] and goal_min[1] <= y <= goal_max[1]:
             return True
         for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
-            if 0 <= a < nx and 0 <= b < ny and free[a, b] and not seen[a, b]:
+            if 0 <= a < nx and 0 <= b < ny and not seen[a, b]:
                 seen[a, b] = True
-                queue.append((a, b))
+                if free(a, b):
+                    distance = math.hypot(x0 + a * GRID_M - gx, y0 + b * GRID_M - gy)
+                    heapq.heappush(frontier, (distance, a, b))
     return False

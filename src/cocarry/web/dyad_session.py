@@ -60,6 +60,7 @@ class DyadSession(LiveSession):
         default = "two_doors" if "two_doors" in self._names else self._names[0]
         self._scenarios = (default, *(n for n in self._names if n != default))
         self.trail = FootstepTrail()
+        self._loaded: dict[str, Scenario] = {}
         self.load(default, "pilot")
 
     def scenarios(self) -> tuple[str, ...]:
@@ -70,23 +71,25 @@ class DyadSession(LiveSession):
             raise CocarryError(f"unknown scenario {scenario!r}: one of {self._scenarios}")
         if mode not in ("pilot", "partner"):
             raise CocarryError(f"unknown mode {mode!r}: pilot or partner")
-        base = load_scenario(scenario)
-        self.mode = mode
-        self.scenario_name = scenario
-        self.device = _LatestState()
-        self.intention: LiveIntention | None = None
+        base = self._loaded.get(scenario)
+        if base is None:  # read and checked once: a Reset must not stall the live loop
+            base = self._loaded[scenario] = load_scenario(scenario)
+        # Everything is built first and swapped in at the end: a reload may run in a worker
+        # thread while the live loop reads this session (LiveRun.on_command_async).
+        device = _LatestState()
+        intention: LiveIntention | None = None
         if mode == "pilot":
             roles = dataclasses.replace(
                 base.roles, initial="leader", device="timeline", timeline=(), operator=()
             )
             live = dataclasses.replace(base, roles=roles, duration_s=_LIVE_DURATION_S)
-            self.sim = DyadSimulator(live, seed=self.seed, leader_device=self.device)
+            sim = DyadSimulator(live, seed=self.seed, leader_device=device)
         else:
             roles = dataclasses.replace(
                 base.roles, initial="follower", device="none", timeline=(), operator=()
             )
             live = dataclasses.replace(base, roles=roles, duration_s=_LIVE_DURATION_S)
-            self.intention = LiveIntention(
+            intention = LiveIntention(
                 live.planner.template,
                 live.planner.leader,
                 live.control.period_s,
@@ -95,13 +98,18 @@ class DyadSession(LiveSession):
             human_rng = np.random.default_rng(self.seed).spawn(2)[1]
             partner = ImpedanceHuman(
                 live.human,
-                self.intention,
+                intention,
                 live.table.length_m,
                 live.table.mass_kg,
                 live.control.period_s,
                 human_rng,
             )
-            self.sim = DyadSimulator(live, seed=self.seed, partner=partner)
+            sim = DyadSimulator(live, seed=self.seed, partner=partner)
+        self.mode = mode
+        self.scenario_name = scenario
+        self.device = device
+        self.intention: LiveIntention | None = intention
+        self.sim = sim
         self.scenario: Scenario = live
         self.period_s = live.control.period_s
         self.trail.reset()

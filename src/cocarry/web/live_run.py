@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import threading
 import time
@@ -65,6 +66,8 @@ class LiveRun:
         self.last_state = JoystickState(connected=False)
         self.log = self._log_factory(self.scenario, self.mode)
         self._closing: list[threading.Thread] = []
+        #: True while a reload builds the new simulation in a worker thread.
+        self.loading = False
         self.session.load(self.scenario, self.mode)
         self._robot_leads = self.session.robot_leads
 
@@ -114,12 +117,49 @@ class LiveRun:
                 raise InvalidMessage(f"unknown scenario {message.value!r}")
             self.reload(message.value, self.mode)
 
+    async def on_command_async(self, message: CommandMessage) -> None:
+        """As :meth:`on_command`, but a reload (reset, mode, scenario) builds the new
+        simulation in a worker thread, so the real-time loop keeps its ticks meanwhile.
+
+        Raises:
+            InvalidMessage: As :meth:`on_command`, or a reload already in progress.
+        """
+        action, value = message.action, message.value
+        target = None
+        if action == "reset":
+            target = (self.scenario, self.mode)
+        elif action == "set_mode" and value is not None:
+            target = (self.scenario, value)
+        elif action == "set_scenario" and value is not None:
+            if value not in self.session.scenarios():
+                raise InvalidMessage(f"unknown scenario {value!r}")
+            target = (value, self.mode)
+        if target is None:
+            self.on_command(message)
+            return
+        self.watchdog.kick()
+        if self.loading:
+            raise InvalidMessage("a reload is in progress: wait for it")
+        self.running = False  # no step, no log row while the session is rebuilt
+        self.loading = True
+        try:
+            await asyncio.to_thread(self._load_session, *target)
+        finally:
+            self.loading = False
+        self._start_new_run(*target)
+
     def reload(self, scenario: str, mode: str) -> None:
         """Reset the simulation (paused) with a scenario and mode; a new run log starts."""
+        self._load_session(scenario, mode)
+        self._start_new_run(scenario, mode)
+
+    def _load_session(self, scenario: str, mode: str) -> None:
         try:
             self.session.load(scenario, mode)
         except CocarryError as exc:
             raise InvalidMessage(str(exc)) from None
+
+    def _start_new_run(self, scenario: str, mode: str) -> None:
         self._close_in_background(self.log)
         self.scenario, self.mode = scenario, mode
         self.running = False

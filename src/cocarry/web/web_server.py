@@ -249,7 +249,7 @@ class WebServer:
                 self.run.on_input(message)
             elif isinstance(message, CommandMessage):
                 scene_before = (self.run.scenario, self.run.mode)
-                self.run.on_command(message)
+                await self.run.on_command_async(message)
                 if message.action in ("reset", "set_scenario", "set_mode") or scene_before != (
                     self.run.scenario,
                     self.run.mode,

@@ -1,0 +1,121 @@
+"""Does the live loop hold real time through a Reset after a long run? (issue 12)
+
+Fills a live run's crash-safe Parquet log with ``--minutes`` of rows (the dyad simulator,
+two_doors in pilot mode, stepped as fast as it goes before the clock starts), then runs the
+200 Hz real-time loop and, after one second, sends Reset on the event loop (as the page's
+command does): the old log is closed (its parts joined into log.parquet) and a new run
+starts (built in a worker thread). Prints the largest tick lateness and the ticks started more than one period late,
+in the two seconds around the Reset, and how long the old log took to close.
+
+``--inline-close`` closes the old log and builds the new run on the event loop (the
+behaviour before issue 12), to compare.
+
+Usage: uv run python benchmarks/bench_web_reset.py [--minutes 5] [--inline-close]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import tempfile
+import time
+from pathlib import Path
+
+from cocarry.web import DyadSession, LiveRun, WebParameters
+from cocarry.web.client_message import CommandMessage
+from cocarry.web.parquet_session_log import ParquetSessionLog
+from cocarry.web.realtime_loop import RealtimeLoop
+
+
+async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
+    logs: list[ParquetSessionLog] = []
+
+    def factory(scenario: str, mode: str) -> ParquetSessionLog:
+        logs.append(ParquetSessionLog.create(root, scenario, mode))
+        return logs[-1]
+
+    run = LiveRun(DyadSession(), WebParameters(port=0), factory)
+    if inline:
+        # Before issue 12: the old log closed, and the new run built, on the event loop.
+        run._close_in_background = lambda log: log.close()  # type: ignore[method-assign]
+    run.on_command(CommandMessage("start", None))
+    ticks = round(minutes * 60.0 / run.session.period_s)
+    fill_start = time.process_time()
+    for _ in range(ticks):
+        run.tick()
+    fill_cpu = time.process_time() - fill_start
+    lateness: list[tuple[float, float]] = []
+    loop = RealtimeLoop(run, 30.0, lambda frame: None)
+    record = loop.statistics.record
+
+    def keep(work_s: float, late_s: float) -> None:
+        lateness.append((time.perf_counter(), late_s))
+        record(work_s, late_s)
+
+    loop.statistics.record = keep  # type: ignore[method-assign]
+    task = asyncio.create_task(loop.run_forever())
+    await asyncio.sleep(1.0)
+    reset_at = time.perf_counter()
+    old = logs[-1]
+    reset = CommandMessage("reset", None)
+    if inline:
+        run.on_command(reset)
+    else:
+        await run.on_command_async(reset)  # what the server does with the page's Reset
+    returned = time.perf_counter() - reset_at
+    await asyncio.sleep(1.0)
+    loop.stop()
+    await task
+    close_start = time.perf_counter()
+    run.close()
+    around = [late for at, late in lateness if 0.0 <= at - reset_at <= 1.0]
+    before = [late for at, late in lateness if -0.9 <= at - reset_at < 0.0]
+    period = run.session.period_s
+    return {
+        "rows": float(ticks),
+        "fill_cpu_s": fill_cpu,
+        "reset_returned_s": returned,
+        "lateness_max_s": max(around),
+        "late_ticks": float(sum(late > period for late in around)),
+        "ticks": float(len(around)),
+        "before_lateness_max_s": max(before),
+        "before_late_ticks": float(sum(late > period for late in before)),
+        "before_ticks": float(len(before)),
+        "final_close_s": time.perf_counter() - close_start,
+        "old_log_joined": float((old.folder / "log.parquet").exists()),
+    }
+
+
+def main(argv: list[str] | None = None) -> dict[str, float]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--minutes", type=float, default=5.0)
+    parser.add_argument("--inline-close", action="store_true")
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as folder:
+        result = asyncio.run(_bench(args.minutes, args.inline_close, Path(folder)))
+    how = (
+        "on the event loop (before)"
+        if args.inline_close
+        else "in a background thread, the new run built in a worker thread"
+    )
+    print(
+        f"bench_web_reset: Reset after {args.minutes:g} min ({result['rows']:.0f} rows), "
+        f"old log closed {how}"
+    )
+    print(f"  the Reset command returned after {1e3 * result['reset_returned_s']:.1f} ms")
+    print(
+        f"  in the 1 s after the Reset: largest tick lateness {1e3 * result['lateness_max_s']:.1f} "
+        f"ms (one period: 5 ms), {result['late_ticks']:.0f} of {result['ticks']:.0f} ticks "
+        "started more than a period late"
+    )
+    print(
+        f"  the 0.9 s before it (no Reset): largest lateness "
+        f"{1e3 * result['before_lateness_max_s']:.1f} ms, {result['before_late_ticks']:.0f} of "
+        f"{result['before_ticks']:.0f} ticks late (the machine's own noise)"
+    )
+    print(f"  old log joined into log.parquet: {bool(result['old_log_joined'])}")
+    return result
+
+
+if __name__ == "__main__":
+    main()

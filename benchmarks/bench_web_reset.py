@@ -4,8 +4,9 @@ Fills a live run's crash-safe Parquet log with ``--minutes`` of rows (the dyad s
 two_doors in pilot mode, stepped as fast as it goes before the clock starts), then runs the
 200 Hz real-time loop and, after one second, sends Reset on the event loop (as the page's
 command does): the old log is closed (its parts joined into log.parquet) and a new run
-starts (built in a worker thread). Prints the largest tick lateness and the ticks started more than one period late,
-in the two seconds around the Reset, and how long the old log took to close.
+starts (built in a worker thread). Prints the largest tick lateness and the ticks started
+more than one period late in the second after the Reset, and the same in the second before
+it (the machine's own noise).
 
 ``--inline-close`` closes the old log and builds the new run on the event loop (the
 behaviour before issue 12), to compare.

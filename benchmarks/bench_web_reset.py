@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -32,9 +33,11 @@ async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
     logs: list[ParquetSessionLog] = []
 
     def factory(scenario: str, mode: str) -> ParquetSessionLog:
-        logs.append(ParquetSessionLog.create(root, scenario, mode))
+        logs.append(ParquetSessionLog.create(root, scenario, mode, join_in_subprocess=not inline))
         return logs[-1]
 
+    if not inline:
+        sys.setswitchinterval(0.001)  # as `cocarry serve` does
     run = LiveRun(DyadSession(), WebParameters(port=0), factory)
     if inline:
         # Before issue 12: the old log closed, and the new run built, on the event loop.
@@ -69,17 +72,18 @@ async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
     await task
     close_start = time.perf_counter()
     run.close()
-    around = [late for at, late in lateness if 0.0 <= at - reset_at <= 1.0]
+    done_at = reset_at + returned
+    around = [late for at, late in lateness if reset_at <= at <= done_at + 1.0]
     before = [late for at, late in lateness if -0.9 <= at - reset_at < 0.0]
     period = run.session.period_s
     return {
         "rows": float(ticks),
         "fill_cpu_s": fill_cpu,
         "reset_returned_s": returned,
-        "lateness_max_s": max(around),
+        "lateness_max_s": max(around, default=0.0),
         "late_ticks": float(sum(late > period for late in around)),
         "ticks": float(len(around)),
-        "before_lateness_max_s": max(before),
+        "before_lateness_max_s": max(before, default=0.0),
         "before_late_ticks": float(sum(late > period for late in before)),
         "before_ticks": float(len(before)),
         "final_close_s": time.perf_counter() - close_start,
@@ -105,8 +109,8 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     )
     print(f"  the Reset command returned after {1e3 * result['reset_returned_s']:.1f} ms")
     print(
-        f"  in the 1 s after the Reset: largest tick lateness {1e3 * result['lateness_max_s']:.1f} "
-        f"ms (one period: 5 ms), {result['late_ticks']:.0f} of {result['ticks']:.0f} ticks "
+        "  from the Reset to 1 s after it returned: largest tick lateness "
+        f"{1e3 * result['lateness_max_s']:.1f} ms (one period: 5 ms), {result['late_ticks']:.0f} of {result['ticks']:.0f} ticks "
         "started more than a period late"
     )
     print(

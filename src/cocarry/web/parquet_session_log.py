@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import multiprocessing
 import os
 import queue
 import shutil
@@ -41,9 +42,19 @@ class ParquetSessionLog(SessionLog):
         folder: The run's folder (created).
         metadata: Stored in the Parquet metadata (scenario, seed, mode, ...).
         chunk_rows: Rows per part (200: one second at 200 Hz).
+        join_in_subprocess: Join the parts in a child process at close: the join of a long
+            run is seconds of pandas work that would otherwise take the live loop's
+            interpreter lock (the live server sets it).
     """
 
-    def __init__(self, folder: Path, metadata: Mapping[str, Any], chunk_rows: int = 200) -> None:
+    def __init__(
+        self,
+        folder: Path,
+        metadata: Mapping[str, Any],
+        chunk_rows: int = 200,
+        join_in_subprocess: bool = False,
+    ) -> None:
+        self.join_in_subprocess = join_in_subprocess
         self.folder = Path(folder)
         (self.folder / PARTS).mkdir(parents=True, exist_ok=True)
         self.metadata = dict(metadata)
@@ -58,7 +69,14 @@ class ParquetSessionLog(SessionLog):
         self._writer.start()
 
     @classmethod
-    def create(cls, root: Path, scenario: str, mode: str, seed: int = 0) -> ParquetSessionLog:
+    def create(
+        cls,
+        root: Path,
+        scenario: str,
+        mode: str,
+        seed: int = 0,
+        join_in_subprocess: bool = False,
+    ) -> ParquetSessionLog:
         """A new run folder ``root/live-<date>-<scenario>-<mode>``."""
         stamp = time.strftime("%Y%m%d-%H%M%S")
         folder = Path(root) / f"live-{stamp}-{scenario}-{mode}"
@@ -69,7 +87,7 @@ class ParquetSessionLog(SessionLog):
         metadata = {"scenario": scenario, "seed": seed, "follower": "proactive", "backend": "live"}
         metadata["mode"] = mode
         logger.info("logging the live run to %s", folder)
-        return cls(folder, metadata)
+        return cls(folder, metadata, join_in_subprocess=join_in_subprocess)
 
     def append(self, row: Mapping[str, float | str]) -> None:
         if self._closed or not row:
@@ -97,6 +115,15 @@ class ParquetSessionLog(SessionLog):
         self._queue.put(None)
         self._writer.join()
         self._events.close()
+        if self.join_in_subprocess:
+            child = multiprocessing.get_context("spawn").Process(
+                target=join_parts, args=(self.folder,), name="join-session-log"
+            )
+            child.start()
+            child.join()
+            if child.exitcode == 0:
+                return
+            logger.warning("joining %s in a child process failed: joining here", self.folder)
         join_parts(self.folder)
 
     def _write_parts(self) -> None:

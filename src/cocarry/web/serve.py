@@ -7,6 +7,7 @@ import asyncio
 import contextlib
 import logging
 import signal
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -67,6 +68,9 @@ async def serve(
     stop: asyncio.Event | None = None,
 ) -> None:
     """Serve until SIGINT/SIGTERM (or ``stop`` is set), then close the logs cleanly."""
+    # The loop thread gets the interpreter back within 1 ms (default 5 ms) while a reload
+    # builds the new run in a worker thread.
+    sys.setswitchinterval(0.001)
     run = LiveRun(session_factory(), parameters, log_factory)
     server = WebServer(run, parameters, token)
     await server.start()
@@ -87,4 +91,6 @@ async def serve(
 
 def _log_factory(root: Path, seed: int) -> Callable[[str, str], SessionLog]:
     recover_logs(root)
-    return lambda scenario, mode: ParquetSessionLog.create(root, scenario, mode, seed)
+    return lambda scenario, mode: ParquetSessionLog.create(
+        root, scenario, mode, seed, join_in_subprocess=True
+    )

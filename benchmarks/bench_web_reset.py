@@ -110,8 +110,9 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     print(f"  the Reset command returned after {1e3 * result['reset_returned_s']:.1f} ms")
     print(
         "  from the Reset to 1 s after it returned: largest tick lateness "
-        f"{1e3 * result['lateness_max_s']:.1f} ms (one period: 5 ms), {result['late_ticks']:.0f} of {result['ticks']:.0f} ticks "
-        "started more than a period late"
+        f"{1e3 * result['lateness_max_s']:.1f} ms (one period: 5 ms), "
+        f"{result['late_ticks']:.0f} of {result['ticks']:.0f} ticks started more than a "
+        "period late"
     )
     print(
         f"  the 0.9 s before it (no Reset): largest lateness "

@@ -23,6 +23,7 @@ from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_state import RELEASED, JoystickState
 from cocarry.errors import CocarryError
 from cocarry.safety.legs_status import LegsStatus
+from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.dyad.force_sensor import ForceSensor
@@ -72,6 +73,25 @@ def _support_pose(
 
 #: Wall-time components of a tick, in the order of the loop.
 LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
+
+
+def humanoid_safety(safety: SafetyParameters) -> SafetyParameters:
+    """The supervisor's limits for the humanoid: its step detector and torque limit off.
+
+    The wrist forces of the walking humanoid change faster than the dyad's (turning on the
+    spot, well over 16 N in 0.1 s; yaw torques over 20 N.m): there the step detector would
+    hold real forces out and the torque limit would make the robot yield while it turns,
+    and the robot fell in 5 of the 6 shipped scenarios. The other checks and limits stay
+    (NaN, dropout, stuck, readings over ``plausible_max_n``, speed, acceleration, reach,
+    force limit, safe stop). Logged once per run.
+    """
+    if not safety.enabled:
+        return safety
+    log.warning(
+        "mujoco backend: the safety supervisor's step detector and torque limit are off "
+        "(the humanoid's own wrist forces exceed them; docs/safety.md)"
+    )
+    return dataclasses.replace(safety, step_threshold_n=500.0, torque_limit_nm=200.0)
 
 
 class MujocoSimulator(SimulationHost):
@@ -139,7 +159,9 @@ class MujocoSimulator(SimulationHost):
         x_start = host.hands_middle_target
         carry_height = float(x_start[2])
         self.carry_scenario = dataclasses.replace(
-            scenario, table=dataclasses.replace(table, height_m=carry_height)
+            scenario,
+            table=dataclasses.replace(table, height_m=carry_height),
+            safety=humanoid_safety(scenario.safety),
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
         self.controller = build_controller(self.carry_scenario, self.intention, self.follower)

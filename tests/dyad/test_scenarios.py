@@ -55,7 +55,11 @@ def test_power_signs_follow_the_paper(two_doors):
     assert leader["human_work_J"] < 0.0
 
 
-@pytest.mark.parametrize("name", [n for n in shipped_scenarios() if n != "two_doors"])
+# two_doors has its own test; faults is a fault catalogue, not a carry to succeed
+# (tests/safety/test_fault_catalogue.py).
+@pytest.mark.parametrize(
+    "name", [n for n in shipped_scenarios() if n not in ("two_doors", "faults")]
+)
 def test_every_shipped_scenario_succeeds_and_beats_passive(name):
     sim, summary = _run(name)
     assert summary["success"], name

@@ -276,8 +276,16 @@ def test_spike_and_bias_on_the_two_door_run_hit_no_wall(fault):
     assert force.max() <= scenario.safety.force_limit_n
 
 
-def test_the_shipped_fault_scenario_exercises_every_kind(tmp_path: Path):
+def test_the_shipped_fault_scenario_exercises_every_kind_within_the_limits(tmp_path: Path):
     from cocarry.scenario.fault import FAULT_KINDS
 
     scenario = load_scenario("faults")
     assert {f.kind for f in scenario.faults} == set(FAULT_KINDS)
+    result = simulate(scenario)
+    frame = result.frame
+    _check_limits(frame, scenario)
+    for flag in ("sensor_nan", "sensor_dropout", "sensor_stuck", "sensor_spike", "sensor_bias"):
+        assert frame[flag].max() > 0, flag
+    for flag in ("partner_released", "walking_failure", "input_lost"):
+        assert frame[flag].max() > 0, flag
+    assert result.summary["failure"] is None and frame.t.iloc[-1] > 45.0

@@ -16,7 +16,6 @@ import dataclasses
 import numpy as np
 
 from cocarry.runner import simulate
-from cocarry.safety import SafetyParameters
 from cocarry.scenario import load_scenario
 from cocarry.scenario.fault import Fault
 

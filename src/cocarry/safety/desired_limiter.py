@@ -51,14 +51,15 @@ class DesiredLimiter:
         self._last = sample.copy()
         self.active = False
 
-    def _within(self, velocity: Vector, yaw: float) -> bool:
+    def _inside(self, vx: float, vy: float, wz: float, yaw: float) -> bool:
+        """(vx, vy) world [m/s] and wz [rad/s] within the limits in the frame of ``yaw``."""
+        if abs(wz) > self.yaw_rate + 1e-9:
+            return False
         c, s = math.cos(yaw), math.sin(yaw)
-        vx, vy = float(velocity[0]), float(velocity[1])
         frontal, lateral = c * vx + s * vy, -s * vx + c * vy
         return (
             -self.backward - 1e-9 <= frontal <= self.forward + 1e-9
             and abs(lateral) <= self.lateral + 1e-9
-            and abs(float(velocity[3])) <= self.yaw_rate + 1e-9
         )
 
     def step(self, planned: DesiredTrajectory) -> DesiredTrajectory:
@@ -68,14 +69,18 @@ class DesiredLimiter:
         if last is None:
             self._last = planned.copy()
             return planned
-        needed = (planned.position - last.position) / dt
-        needed[2] = planned.velocity[2]
-        yaw = float(planned.position[3])
+        p0, p1, p2, p3 = planned.position.tolist()
+        q0, q1, _, q3 = last.position.tolist()
+        u0, u1, _, u3 = planned.velocity.tolist()
         # Within the limits, and (when following) close enough to be rejoined in one tick.
-        if self._within(planned.velocity, yaw) and self._within(needed, yaw):
+        if self._inside(u0, u1, u3, p3) and self._inside(
+            (p0 - q0) / dt, (p1 - q1) / dt, (p3 - q3) / dt, p3
+        ):
             self.active = False
             self._last = planned.copy()
             return planned
+        needed = (planned.position - last.position) / dt
+        needed[2] = planned.velocity[2]
         self.active = True
         yaw = float(last.position[3])
         c, s = math.cos(yaw), math.sin(yaw)

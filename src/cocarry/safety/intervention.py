@@ -46,6 +46,9 @@ class Intervention:
 
     def update(self, time_s: float, active: bool, detail: str = "") -> None:
         """Set this tick's flag; log an episode's start and end."""
+        if not active and not self.episode:  # the usual tick: nothing to do
+            self.active = False
+            return
         self.active = active
         if active:
             self.ticks_active += 1

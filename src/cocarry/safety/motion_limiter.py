@@ -61,52 +61,58 @@ class MotionLimiter:
         dt = self.period_s
         if self._position is None:
             self._position = np.array(position, dtype=float)
-        last_x, last_v = self._position, self._velocity
-        v = np.zeros(4) if hold else np.array(velocity, dtype=float)
-        changed = hold
+        # Plain floats: at control rate, cheaper than numpy on four numbers.
+        x0, x1, x2, x3 = self._position.tolist()
+        l0, l1, l2, l3 = self._velocity.tolist()
+        v0, v1, v2, v3 = (0.0, 0.0, 0.0, 0.0) if hold else velocity.tolist()
         # Speed.
-        speed = math.hypot(float(v[0]), float(v[1]))
+        speed = math.hypot(v0, v1)
         fast = speed > p.max_speed_m_s
         if fast:
-            v[:2] *= p.max_speed_m_s / speed
-        for axis, limit in ((2, p.max_vertical_speed_m_s), (3, p.max_yaw_rate_rad_s)):
-            if abs(v[axis]) > limit:
-                v[axis] = math.copysign(limit, v[axis])
-                fast = True
+            v0, v1 = v0 * p.max_speed_m_s / speed, v1 * p.max_speed_m_s / speed
+        if abs(v2) > p.max_vertical_speed_m_s:
+            v2 = math.copysign(p.max_vertical_speed_m_s, v2)
+            fast = True
+        if abs(v3) > p.max_yaw_rate_rad_s:
+            v3 = math.copysign(p.max_yaw_rate_rad_s, v3)
+            fast = True
         # Reach to the body.
         reach = False
         self.reach_m = math.nan
         if body_xy is not None:
-            rx = float(last_x[0]) + float(v[0]) * dt - body_xy[0]
-            ry = float(last_x[1]) + float(v[1]) * dt - body_xy[1]
+            rx = x0 + v0 * dt - body_xy[0]
+            ry = x1 + v1 * dt - body_xy[1]
             distance = math.hypot(rx, ry)
             self.reach_m = distance
             if distance > p.reach_free_m:
                 nx, ny = rx / distance, ry / distance
-                outward = float(v[0]) * nx + float(v[1]) * ny
+                outward = v0 * nx + v1 * ny
                 room = (p.reach_max_m - distance) / (p.reach_max_m - p.reach_free_m)
                 allowed = p.max_speed_m_s * min(max(room, 0.0), 1.0)
                 if outward > allowed:
-                    v[0] -= (outward - allowed) * nx
-                    v[1] -= (outward - allowed) * ny
+                    v0 -= (outward - allowed) * nx
+                    v1 -= (outward - allowed) * ny
                     reach = True
         # Acceleration last, so that no limit above makes the hands jerk: horizontal as a
         # vector, z and yaw on their own.
-        dv = v[:2] - last_v[:2]
-        size = math.hypot(float(dv[0]), float(dv[1]))
+        d0, d1 = v0 - l0, v1 - l1
+        size = math.hypot(d0, d1)
         bound = p.max_acceleration_m_s2 * dt
         accel = False
         if size > bound:
-            v[:2] = last_v[:2] + dv * (bound / size)
+            v0, v1 = l0 + d0 * bound / size, l1 + d1 * bound / size
             accel = True
-        for axis, limit in ((2, p.max_acceleration_m_s2), (3, p.max_yaw_acceleration_rad_s2)):
-            change = v[axis] - last_v[axis]
-            if abs(change) > limit * dt:
-                v[axis] = last_v[axis] + math.copysign(limit * dt, change)
-                accel = True
+        if abs(v2 - l2) > bound:
+            v2 = l2 + math.copysign(bound, v2 - l2)
+            accel = True
+        yaw_bound = p.max_yaw_acceleration_rad_s2 * dt
+        if abs(v3 - l3) > yaw_bound:
+            v3 = l3 + math.copysign(yaw_bound, v3 - l3)
+            accel = True
         self.speed, self.acceleration, self.reach = fast, accel, reach
-        if changed or fast or accel or reach:
-            x = last_x + v * dt
+        if hold or fast or accel or reach:
+            x = np.array([x0 + v0 * dt, x1 + v1 * dt, x2 + v2 * dt, x3 + v3 * dt])
+            v = np.array([v0, v1, v2, v3])
         else:
             x = np.array(position, dtype=float)
             v = np.array(velocity, dtype=float)

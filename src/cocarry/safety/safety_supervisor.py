@@ -112,6 +112,9 @@ class SafetySupervisor:
         self.flags = {
             name: Intervention(name, text, release, self.events) for name, text in _FLAGS.items()
         }
+        # The flags in the order of SAFETY_SIGNALS (sensor_bias holds its size instead).
+        named = {**self.flags, "sensor_bias": self.flags["sensor_bias"]}
+        self._ordered = [named[name] for name in SAFETY_SIGNALS[1:15]]
         self.mode = SafetyMode.STARTUP
         self.stop_requested = False
         self._mode_since = 0.0
@@ -291,14 +294,10 @@ class SafetySupervisor:
     # ------------------------------------------------------------------ telemetry
     def signals(self) -> list[float]:
         """This tick's values of :data:`SAFETY_SIGNALS`."""
-        f = self.flags
         check = self._check
         values = [float(self.mode)]
-        for name in SAFETY_SIGNALS[1:11]:
-            values.append(float(f[name].active))
+        values += [1.0 if flag.active else 0.0 for flag in self._ordered]
         values[10] = check.bias_n if check is not None else 0.0
-        for name in SAFETY_SIGNALS[11:15]:
-            values.append(float(f[name].active))
         values.append(self._fade)
         values.append(self.motion.reach_m)
         return values

@@ -96,9 +96,13 @@ class SensorMonitor:
             raw: The sensor's reading (fx, fy, fz, tau_z) [N], [N.m].
             taring: The robot holds the object alone at rest (the tare window).
         """
-        values = [float(v) for v in np.asarray(raw, dtype=float).reshape(-1)]
+        if isinstance(raw, np.ndarray) and raw.shape == (4,):
+            values = raw.tolist()
+        else:
+            values = [float(v) for v in np.asarray(raw, dtype=float).reshape(-1)]
         p = self.params
-        if len(values) != 4 or not all(math.isfinite(v) for v in values):
+        # A sum is finite only if every term is (inf - inf and anything + nan are nan).
+        if len(values) != 4 or not math.isfinite(values[0] + values[1] + values[2] + values[3]):
             return self._verdict(False, non_finite=True)
         if values == [0.0, 0.0, 0.0, 0.0]:
             # Exact zeros on every axis: no real sensor with noise reads that (a dropout).
@@ -141,7 +145,7 @@ class SensorMonitor:
                 return self._verdict(True, spike=True)
         self._last_good = force
         self._have_good = True
-        return self._verdict(True)
+        return self._verdict_fast()
 
     def _finish_tare(self) -> None:
         self._tared = True
@@ -205,6 +209,12 @@ class SensorMonitor:
         self._step_start = None
         self._step_mid = None
         self._history.clear()
+
+    def _verdict_fast(self) -> SensorCheck:
+        """The usual tick's verdict: a valid reading, nothing to report."""
+        bias = self.bias
+        bias_n = math.hypot(bias[0], bias[1]) if bias[0] or bias[1] else 0.0
+        return SensorCheck(self._last_good, True, False, False, False, False, bias_n, False)
 
     def _verdict(
         self,

@@ -69,7 +69,7 @@ class DesiredLimiter:
         if last is None:
             self._last = planned.copy()
             return planned
-        p0, p1, p2, p3 = planned.position.tolist()
+        p0, p1, _, p3 = planned.position.tolist()
         q0, q1, _, q3 = last.position.tolist()
         u0, u1, _, u3 = planned.velocity.tolist()
         # Within the limits, and (when following) close enough to be rejoined in one tick.

@@ -142,3 +142,27 @@ def test_spectator_page_has_no_control(page):
         time.sleep(0.3)
         assert not host.server.run.running
         assert session.time_s == 0.0  # nothing was stepped
+
+
+def test_the_page_shows_goal_start_up_legend_and_a_lost_server(page, tmp_path):
+    session = DyadSession(0)  # two_doors: a goal region beyond door 2
+    with ServerThread(session) as host:
+        server = host.server
+        page.goto(server.control_url)
+        page.wait_for_function("window.cocarry.frame !== null", timeout=10000)
+        legend = page.inner_text("#legend")
+        for item in ("robot", "partner", "table", "walls", "doors", "goal region"):
+            assert item in legend
+        assert page.evaluate("window.cocarry.scene.goal") is not None
+        assert page.evaluate("window.cocarry.frame.engaged") is False  # the start-up wait
+        assert page.evaluate("window.cocarry.frame.startup_left_s") > 0.0
+        assert page.inner_text("#collisions") == "0"
+        page.screenshot(path=str(tmp_path / "start-up.png"))
+        # The server goes away: the page says so (disconnected, then refused on retry).
+        asyncio.run_coroutine_threadsafe(server.stop(), host.loop).result(10)
+        page.wait_for_function(
+            "['Disconnected', 'refused'].some("
+            "(w) => document.getElementById('message').textContent.includes(w))",
+            timeout=10000,
+        )
+        assert page.inner_text("#connection") in ("disconnected", "refused")

@@ -91,6 +91,7 @@ class WebServer:
         self._tasks: set[asyncio.Task[None]] = set()
         self.port = self.parameters.port
         self._loop_summary: dict[str, float] = {}
+        self._stopped = False
 
     @property
     def url(self) -> str:
@@ -130,7 +131,10 @@ class WebServer:
         self._loop_task = asyncio.create_task(self.loop.run_forever())
 
     async def stop(self) -> None:
-        """Stop the loop, close every page, unbind and close the run log."""
+        """Stop the loop, close every page, unbind and close the run log (once)."""
+        if self._stopped:
+            return
+        self._stopped = True
         self.loop.stop()
         if self._loop_task is not None:
             with contextlib.suppress(asyncio.CancelledError):

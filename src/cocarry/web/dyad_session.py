@@ -152,6 +152,8 @@ class DyadSession(LiveSession):
         s = self.scenario
         walls = [[*w.start, *w.end] for w in s.walls]
         points = [p for w in s.walls for p in (w.start, w.end)] or [(-1.0, -1.0), (4.0, 3.0)]
+        if s.goal is not None and s.walls:  # the page shows the whole goal region
+            points += [s.goal.min_corner, s.goal.max_corner]
         xs, ys = [p[0] for p in points], [p[1] for p in points]
         margin = 1.0
         return {

@@ -18,6 +18,8 @@ from cocarry.cli import main
 from cocarry.runner import simulate
 from cocarry.scenario import load_scenario, scenario_path
 from cocarry.scenario.fault import Fault
+from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
+from cocarry.simulation.faulty_solver import FaultySolver
 
 TWO_DOORS = scenario_path("two_doors").read_text()
 STRAIGHT = scenario_path("straight_walk").read_text()
@@ -289,3 +291,24 @@ def test_the_shipped_fault_scenario_exercises_every_kind_within_the_limits(tmp_p
     for flag in ("partner_released", "walking_failure", "input_lost"):
         assert frame[flag].max() > 0, flag
     assert result.summary["failure"] is None and frame.t.iloc[-1] > 45.0
+
+
+class RaisingSolver(FaultySolver):
+    """A solver that raises a foreign error (not the project's own) from 5 s on."""
+
+    def solve(self, *args, **kwargs):  # type: ignore[override]
+        if self.failing():
+            raise RuntimeError("segmentation of the solver's workspace")
+        return self.inner.solve(*args, **kwargs)
+
+
+def test_a_solver_raising_a_foreign_error_ends_in_a_logged_safe_stop():
+    scenario = dataclasses.replace(BASE, duration_s=12.0)
+    sim = DyadSimulator(scenario)
+    assert sim.walker is not None
+    sim.walker.mpc.solver = RaisingSolver(sim.walker.mpc.solver, lambda: sim.time_s >= 5.0)
+    sim.run()
+    frame = sim.frame()
+    assert sim.failure is not None and "safe stop" in sim.failure
+    assert frame.walking_failure.max() == 1
+    _check_limits(frame, scenario)

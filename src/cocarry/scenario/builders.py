@@ -30,6 +30,7 @@ from cocarry.planning.path_leader import PathLeader
 from cocarry.planning.planner import Planner
 from cocarry.planning.proactive_follower import ProactiveFollower
 from cocarry.planning.sequence_planner import SequencePlanner
+from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scenario.scenario import FOLLOWERS, Scenario
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
@@ -169,7 +170,18 @@ def build_controller(
             return goal.table_in_goal(float(pose[0]), float(pose[1]), float(pose[3]))
 
         arbiter = RoleArbiter(scenario.roles.arbiter, in_goal)
-    return CarryController(scenario.control, roles, initial_pose(scenario), schedule, arbiter)
+    safety = None
+    if scenario.safety.enabled:
+        walking = scenario.walking.pattern_generator if scenario.walking.enabled else None
+        safety = SafetySupervisor(scenario.safety, period, walking)
+    return CarryController(
+        scenario.control,
+        roles,
+        initial_pose(scenario),
+        gain_schedule=schedule,
+        role_arbiter=arbiter,
+        safety=safety,
+    )
 
 
 def build_leader_device(

@@ -21,8 +21,10 @@ from cocarry.control.mass_estimator import MassEstimator
 from cocarry.devices.joystick_state import RELEASED, JoystickState
 from cocarry.errors import InvalidParameter
 from cocarry.planning.desired_trajectory import DesiredTrajectory
-from cocarry.planning.planner import PlannerObservation
+from cocarry.planning.planner import PlannerObservation, PlannerOutput
 from cocarry.planning.primitive import Primitive
+from cocarry.safety.legs_status import LegsStatus
+from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_arbiter import RoleArbiter
@@ -60,6 +62,8 @@ class CarryController:
             an energy tank; None (default): the paper's constant gains.
         role_arbiter: Beyond the paper: roles switched from haptic cues (the leadership key
             still wins); None (default): the key alone switches roles.
+        safety: The safety supervisor between the law and the hands (issue 12); None runs
+            the paper's scheme unsupervised.
     """
 
     def __init__(
@@ -69,6 +73,7 @@ class CarryController:
         initial_pose: Vector,
         gain_schedule: ConfidenceImpedance | None = None,
         role_arbiter: RoleArbiter | None = None,
+        safety: SafetySupervisor | None = None,
     ) -> None:
         pose = np.asarray(initial_pose, dtype=float)
         if pose.shape != (4,) or not np.all(np.isfinite(pose)):
@@ -92,6 +97,9 @@ class CarryController:
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
         self.law.reset(pose)
+        self.safety = safety
+        if safety is not None:
+            safety.start_hold(pose)
 
     @property
     def desired(self) -> DesiredTrajectory:
@@ -139,7 +147,11 @@ class CarryController:
         log.info("t=%.3f s: estimated M = %.3f kg; admittance engaged", time_s, mass)
 
     def step(
-        self, time_s: float, force_measured: Vector, joystick: JoystickState = RELEASED
+        self,
+        time_s: float,
+        force_measured: Vector,
+        joystick: JoystickState = RELEASED,
+        legs: LegsStatus | None = None,
     ) -> ControllerOutput:
         """One control tick.
 
@@ -148,7 +160,11 @@ class CarryController:
             force_measured: F at X (fx, fy, fz, tau_z), world frame, [N] and [N.m]: the force
                 the robot's hands apply on the object. NaN/inf are a logged sensor fault.
             joystick: The leader's input device state.
+            legs: The robot's body and walking health, for the supervisor's reach limit and
+                safe stop (None: a host without legs).
         """
+        if self.safety is not None:
+            return self._step_supervised(self.safety, time_s, force_measured, joystick, legs)
         force = self._guard(force_measured, time_s)
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
@@ -157,32 +173,74 @@ class CarryController:
                     self.mass_estimator.add(float(force[2]))
                 return self._output(force, None, np.zeros(3), "startup")
             self._start(time_s)
-        self.roles.on_joystick(joystick, time_s, self._desired)
-        if self.role_arbiter is not None:
-            state = self.law.state
-            self.role_arbiter.step(
-                time_s, joystick, self.roles, self._desired, state.position, force
-            )
-        planner = self.roles.planner
-        s = self.law.state
-        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
-        planned = planner.step(observation)
-        self._desired = planned.trajectory
+        planned = self._plan(time_s, force, joystick)
         d = planned.trajectory
-        if self.gain_schedule is not None:
-            self.gain_schedule.update(
-                time_s,
-                planned.primitive,
-                planned.template,
-                s.position,
-                s.velocity,
-                d.position,
-                d.velocity,
-                force,
-                self.law.mass * (d.acceleration - GRAVITY),
-            )
+        self._schedule_gains(time_s, planned, d, force)
         self.law.step(force, d.position, d.velocity, d.acceleration)
-        return self._output(force, planned.primitive, planned.template, planner.name)
+        return self._output(force, planned.primitive, planned.template, self.roles.planner.name)
+
+    def _plan(self, time_s: float, force: Vector, joystick: JoystickState) -> PlannerOutput:
+        """Roles (key, then the haptic arbiter if any), then the active planner's Xd."""
+        self.roles.on_joystick(joystick, time_s, self._desired)
+        s = self.law.state
+        if self.role_arbiter is not None:
+            self.role_arbiter.step(time_s, joystick, self.roles, self._desired, s.position, force)
+        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        planned = self.roles.planner.step(observation)
+        self._desired = planned.trajectory
+        return planned
+
+    def _schedule_gains(
+        self, time_s: float, planned: PlannerOutput, d: DesiredTrajectory, force: Vector
+    ) -> None:
+        if self.gain_schedule is None:
+            return
+        s = self.law.state
+        self.gain_schedule.update(
+            time_s,
+            planned.primitive,
+            planned.template,
+            s.position,
+            s.velocity,
+            d.position,
+            d.velocity,
+            force,
+            self.law.mass * (d.acceleration - GRAVITY),
+        )
+
+    def _step_supervised(
+        self,
+        safety: SafetySupervisor,
+        time_s: float,
+        force_measured: Vector,
+        joystick: JoystickState,
+        legs: LegsStatus | None,
+    ) -> ControllerOutput:
+        """The same tick with the safety supervisor between the law and the hands."""
+        p = self.params
+        estimating = time_s < p.mass_estimation_s - 1e-9
+        check = safety.measure(time_s, force_measured, taring=estimating and not self.running)
+        force = check.force
+        self._fault = not check.valid
+        if not self.running:
+            if time_s < p.startup_s - 1e-9:
+                if estimating and check.valid:
+                    self.mass_estimator.add(float(force[2]))
+                return self._output(force, None, np.zeros(3), "startup")
+            self._start(time_s)
+            safety.engage(time_s, self.initial_pose, force, self.mass_estimate_kg, p.share)
+        s = self.law.state
+        leading = self.roles.role == Role.LEADER
+        if safety.update(time_s, s.position, check, legs, joystick, leading):
+            self._desired = DesiredTrajectory.at_rest(s.position)
+            self.roles.start(time_s, self._desired)
+        planned = self._plan(time_s, force, joystick)
+        d = safety.desired(time_s, planned.trajectory, s.position)
+        self._schedule_gains(time_s, planned, d, force)
+        self.law.step(safety.law_force(time_s, force), d.position, d.velocity, d.acceleration)
+        position, velocity = safety.limit(time_s, s.position, s.velocity, legs)
+        self.law.state.position, self.law.state.velocity = position, velocity
+        return self._output(force, planned.primitive, planned.template, self.roles.planner.name)
 
     def _output(
         self, force: Vector, primitive: Primitive | None, template: Vector, planner: str

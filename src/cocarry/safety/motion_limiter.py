@@ -1,0 +1,127 @@
+"""The hands' command within its limits: speed, acceleration and reach to the body."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cocarry.safety.safety_parameters import SafetyParameters
+
+Vector = NDArray[np.float64]
+
+
+class MotionLimiter:
+    """Limits the admittance output X, tick by tick, and says which limit acted.
+
+    The law's new state is kept bit for bit when no limit acts. Otherwise the velocity is
+    clamped (speed, then reach, then acceleration) and the position integrated from
+    the last command, so the law goes on from a state the hands can really take.
+
+    Reach: beyond ``reach_free_m`` from the CoM the outward component of the velocity is
+    allowed less and less, none at ``reach_max_m``; inward motion is always free. It slows
+    the hands to what the legs can follow.
+
+    Args:
+        params: The supervisor's parameters.
+        period_s: Control period [s].
+    """
+
+    def __init__(self, params: SafetyParameters, period_s: float) -> None:
+        self.params = params
+        self.period_s = period_s
+        self.speed = False
+        self.acceleration = False
+        self.reach = False
+        self.reach_m = math.nan
+        self._position: Vector | None = None
+        self._velocity = np.zeros(4)
+
+    def reset(self, position: Vector, velocity: Vector | None = None) -> None:
+        self._position = np.array(position, dtype=float)
+        self._velocity = np.zeros(4) if velocity is None else np.array(velocity, dtype=float)
+
+    def step(
+        self,
+        position: Vector,
+        velocity: Vector,
+        body_xy: tuple[float, float] | None,
+        hold: bool = False,
+    ) -> tuple[Vector, Vector]:
+        """The limited (X, dX).
+
+        Args:
+            position: The law's new X.
+            velocity: The law's new dX.
+            body_xy: The robot's CoM (x, y) [m], world; None when the host has no legs.
+            hold: Bring the hands to rest (within the acceleration limit) and keep them there.
+        """
+        p = self.params
+        dt = self.period_s
+        if self._position is None:
+            self._position = np.array(position, dtype=float)
+        # Plain floats: at control rate, cheaper than numpy on four numbers.
+        x0, x1, x2, x3 = self._position.tolist()
+        l0, l1, l2, l3 = self._velocity.tolist()
+        v0, v1, v2, v3 = (0.0, 0.0, 0.0, 0.0) if hold else velocity.tolist()
+        # Speed.
+        speed = math.hypot(v0, v1)
+        fast = speed > p.max_speed_m_s
+        if fast:
+            v0, v1 = v0 * p.max_speed_m_s / speed, v1 * p.max_speed_m_s / speed
+        if abs(v2) > p.max_vertical_speed_m_s:
+            v2 = math.copysign(p.max_vertical_speed_m_s, v2)
+            fast = True
+        if abs(v3) > p.max_yaw_rate_rad_s:
+            v3 = math.copysign(p.max_yaw_rate_rad_s, v3)
+            fast = True
+        # Reach to the body.
+        reach = False
+        self.reach_m = math.nan
+        if body_xy is not None:
+            rx = x0 + v0 * dt - body_xy[0]
+            ry = x1 + v1 * dt - body_xy[1]
+            distance = math.hypot(rx, ry)
+            self.reach_m = distance
+            if distance > p.reach_free_m:
+                nx, ny = rx / distance, ry / distance
+                outward = v0 * nx + v1 * ny
+                room = (p.reach_max_m - distance) / (p.reach_max_m - p.reach_free_m)
+                allowed = p.max_speed_m_s * min(max(room, 0.0), 1.0)
+                # No faster than the hands can brake to rest at reach_max_m within the
+                # acceleration limit applied below: the limit holds without an overshoot.
+                braking = 2.0 * p.max_acceleration_m_s2 * max(p.reach_max_m - distance, 0.0)
+                allowed = min(allowed, math.sqrt(braking))
+                if distance > p.reach_max_m:
+                    # The body walked away from the hands: they come back with it.
+                    allowed = (p.reach_max_m - distance) / dt
+                if outward > allowed:
+                    v0 -= (outward - allowed) * nx
+                    v1 -= (outward - allowed) * ny
+                    reach = True
+        # Acceleration last, so that no limit above makes the hands jerk: horizontal as a
+        # vector, z and yaw on their own.
+        d0, d1 = v0 - l0, v1 - l1
+        size = math.hypot(d0, d1)
+        bound = p.max_acceleration_m_s2 * dt
+        accel = False
+        if size > bound:
+            v0, v1 = l0 + d0 * bound / size, l1 + d1 * bound / size
+            accel = True
+        if abs(v2 - l2) > bound:
+            v2 = l2 + math.copysign(bound, v2 - l2)
+            accel = True
+        yaw_bound = p.max_yaw_acceleration_rad_s2 * dt
+        if abs(v3 - l3) > yaw_bound:
+            v3 = l3 + math.copysign(yaw_bound, v3 - l3)
+            accel = True
+        self.speed, self.acceleration, self.reach = fast, accel, reach
+        if hold or fast or accel or reach:
+            x = np.array([x0 + v0 * dt, x1 + v1 * dt, x2 + v2 * dt, x3 + v3 * dt])
+            v = np.array([v0, v1, v2, v3])
+        else:
+            x = np.array(position, dtype=float)
+            v = np.array(velocity, dtype=float)
+        self._position, self._velocity = x, v
+        return x, v

@@ -1,22 +1,25 @@
-# Every target installs what it needs first (uv, then the locked environment), so on a
-# fresh machine `make run` and `make test` are the whole set-up.
+# Every target installs what it needs first (uv, then the locked environment), so on a fresh
+# machine `make run` and `make test` are the whole set-up. uv comes from PATH if there is one,
+# otherwise tools/bootstrap.sh installs it into .tools/venv (a virtual environment of
+# $(PYTHON); nothing system-wide, so a stock "externally managed" Debian/Ubuntu Python works).
 PYTHON ?= python3
-UV := $(shell command -v uv 2>/dev/null)
-ifeq ($(UV),)
-UV := $(PYTHON) -m uv
-endif
+export PYTHON
+UV := tools/uv
+# `make test TESTS="tests/cli -x"`: a part of the suite.
+TESTS ?=
+# `make run ARGS="side_step --seed 3"`: another scenario or options.
+ARGS ?=
 
-.PHONY: setup run test lint typecheck bench compare clean
+.PHONY: setup run test lint typecheck bench bench-quick figures compare clean
 
 setup:
-	@$(PYTHON) -m uv --version >/dev/null 2>&1 || command -v uv >/dev/null 2>&1 || $(PYTHON) -m pip install --quiet "uv>=0.4"
-	@$(UV) sync --frozen --quiet
+	@$(UV) sync --frozen
 
 run: setup
-	$(UV) run --frozen cocarry run
+	$(UV) run --frozen cocarry run $(ARGS)
 
 test: setup
-	$(UV) run --frozen pytest
+	$(UV) run --frozen pytest $(TESTS)
 
 lint: setup
 	$(UV) run --frozen ruff check .
@@ -27,6 +30,13 @@ typecheck: setup
 
 bench: setup
 	$(UV) run --frozen python benchmarks/run_all.py
+
+bench-quick: setup
+	$(UV) run --frozen python benchmarks/run_all.py --quick
+
+# The README's images, regenerated from a fresh run (docs/images/).
+figures: setup
+	$(UV) run --frozen python tools/make_figures.py
 
 compare: setup
 	$(UV) run --frozen cocarry compare

@@ -24,6 +24,7 @@ import numpy as np
 
 from cocarry.scenario import load_scenario
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
+from machine_load import print_machine_load
 
 
 def _run(walking: bool) -> tuple[float, float, np.ndarray]:
@@ -55,7 +56,11 @@ def _run(walking: bool) -> tuple[float, float, np.ndarray]:
 def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="runs per configuration (best kept)")
+    parser.add_argument("--quick", action="store_true", help="one run per configuration")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.repeat = 1
+    print_machine_load()
     figures: dict[str, float] = {}
     for walking in (False, True):
         best_rtf = best_cpu = 0.0
@@ -78,6 +83,7 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
             f"CPU second   controller step median {np.median(best_steps):5.1f} us, "
             f"p99 {np.percentile(best_steps, 99):6.1f} us"
         )
+    print_machine_load()
     return figures
 
 

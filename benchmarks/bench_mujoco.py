@@ -19,6 +19,7 @@ import time
 
 from cocarry.scenario import load_scenario
 from cocarry.simulation.mujoco import HumanoidHost, MujocoSimulator
+from machine_load import print_machine_load
 
 
 def bench_host(duration_s: float) -> dict[str, float]:
@@ -66,9 +67,15 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time [s]")
     parser.add_argument("--scenario", default="straight_walk", help="scenario of the full loop")
+    parser.add_argument("--quick", action="store_true", help="2 simulated seconds")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.duration = 2.0
+    print_machine_load()
     print(f"OMP/OPENBLAS threads: {os.environ.get('OMP_NUM_THREADS', 'default')}\n")
-    return bench_host(args.duration) | bench_scenario(args.scenario, args.duration)
+    figures = bench_host(args.duration) | bench_scenario(args.scenario, args.duration)
+    print_machine_load()
+    return figures
 
 
 if __name__ == "__main__":

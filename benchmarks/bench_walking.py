@@ -25,6 +25,7 @@ import numpy as np
 
 from cocarry.walking import WalkingParameters, WalkingPatternGenerator, make_qp_solver
 from cocarry.walking.walking_mpc import WalkingQP
+from machine_load import print_machine_load
 
 CONTROL_PERIOD_S = 0.005
 
@@ -125,6 +126,7 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="one short sequence")
     args = parser.parse_args(argv)
+    print_machine_load()
     seeds, duration = ([0], 20.0) if args.quick else ([0, 1, 2, 3, 4], 60.0)
     logging.getLogger("cocarry.walking").setLevel(logging.ERROR)  # saturation warnings
     records, ticks, failures = _record(seeds, duration)
@@ -157,6 +159,7 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
         figures[f"{label.split()[0]}_{'warm' if 'warm' in label else 'cold'}_median_s"] = float(
             np.median(times)
         )
+    print_machine_load()
     return figures
 
 

@@ -29,6 +29,7 @@ from cocarry.web import (
     WebParameters,
     WebServer,
 )
+from machine_load import print_machine_load
 
 
 async def _client(url: str, token: str | None, seconds: float, counts: list[int]) -> None:
@@ -102,7 +103,11 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--spectators", type=int, default=2)
+    parser.add_argument("--quick", action="store_true", help="3 s")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.seconds = 3.0
+    print_machine_load()
     result = asyncio.run(_bench(args.seconds, args.spectators))
     print(f"bench_web: {args.seconds:.0f} s, 1 controller + {args.spectators} spectators, 200 Hz")
     print(
@@ -119,6 +124,7 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
         f"  frames received: controller {result['fps_controller']:.1f} /s, "
         f"slowest spectator {result['fps_spectator_min']:.1f} /s"
     )
+    print_machine_load()
     return result
 
 

@@ -44,3 +44,7 @@ class SolverFailure(CocarryError):
 
 class LogFormatError(CocarryError):
     """A log file does not follow the documented log schema."""
+
+
+class OutputError(CocarryError):
+    """A run's outputs cannot be written: folder missing, not writable, taken, or disk full."""

@@ -13,6 +13,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import Circle, Polygon
 
+from cocarry.analysis.atomic_write import replace_folder_atomically
+from cocarry.errors import LogFormatError
 from cocarry.planning.primitive import Primitive
 from cocarry.simulation.world.collision import rectangle_corners
 from cocarry.simulation.world.door import Door
@@ -239,18 +241,30 @@ def write_figures(
     doors: Sequence[Door],
     table_size: tuple[float, float],
 ) -> list[Path]:
-    """All figures of a run into ``folder``; returns their paths."""
-    folder.mkdir(parents=True, exist_ok=True)
-    paths = [
-        folder / "trajectory.png",
-        folder / "velocity_frontal.png",
-        folder / "force_frontal.png",
-        folder / "primitives.png",
-    ]
-    trajectory_figure(frame, walls, doors, table_size, paths[0])
-    velocity_figure(frame, paths[1])
-    force_figure(frame, paths[2])
-    primitive_figure(frame, paths[3])
-    if walking_figure(frame, walls, doors, folder / "walking.png"):
-        paths.append(folder / "walking.png")
-    return paths
+    """All figures of a run into ``folder``; returns their paths.
+
+    The figures are drawn into a new folder that then takes ``folder``'s place, so figures of
+    an earlier run never stay beside the new ones, and an interrupted drawing leaves the
+    earlier figures whole.
+
+    Raises:
+        LogFormatError: The log has fewer than 2 rows.
+        OutputError: The folder cannot be written.
+    """
+    if len(frame) < 2:
+        raise LogFormatError(f"the log has {len(frame)} row(s): figures need at least 2")
+    names: list[str] = []
+
+    def draw(tmp: Path) -> None:
+        trajectory_figure(frame, walls, doors, table_size, tmp / "trajectory.png")
+        velocity_figure(frame, tmp / "velocity_frontal.png")
+        force_figure(frame, tmp / "force_frontal.png")
+        primitive_figure(frame, tmp / "primitives.png")
+        names.extend(["trajectory.png", "velocity_frontal.png", "force_frontal.png"])
+        names.append("primitives.png")
+        if walking_figure(frame, walls, doors, tmp / "walking.png"):
+            names.append("walking.png")
+
+    folder = Path(folder)
+    replace_folder_atomically(folder, draw)
+    return [folder / name for name in names]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 from array import array
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +45,22 @@ class RunRecorder:
         self._codes_of: dict[tuple[str, ...], list[int]] = {}
         self._padding: dict[int, list[float]] = {}
         self.rows = 0
+        self._listener: Callable[[], None] | None = None
+        self._listen_every = 0
+        self._next_call = -1
+
+    def listen(self, listener: Callable[[], None] | None, every_rows: int = 20) -> None:
+        """Call ``listener()`` after every ``every_rows`` rows (a log streamed to disk).
+
+        Args:
+            listener: Called with no argument; None stops the calls.
+            every_rows: Rows between calls (20: every 0.1 s of a run at 200 Hz).
+        """
+        if every_rows < 1:
+            raise InvalidParameter("every_rows", every_rows, "an integer >= 1")
+        self._listener = listener
+        self._listen_every = every_rows
+        self._next_call = self.rows + every_rows if listener is not None else -1
 
     def append(self, values: Sequence[float] | np.ndarray, texts: Sequence[str]) -> None:
         """Add one row (the values are copied).
@@ -69,6 +85,9 @@ class RunRecorder:
             self._values.extend(padding)
         self._codes.extend(codes)
         self.rows += 1
+        if self.rows == self._next_call and self._listener is not None:
+            self._next_call += self._listen_every
+            self._listener()
 
     def _encode(self, texts: tuple[str, ...]) -> list[int]:
         """The codes of one row's texts (missing trailing texts are 'none'), remembered."""
@@ -102,10 +121,11 @@ class RunRecorder:
             texts.append(next(word for word, c in vocab.items() if c == code))
         return numbers, tuple(texts)
 
-    def frame(self) -> pd.DataFrame:
+    def frame(self, start: int = 0, stop: int | None = None) -> pd.DataFrame:
+        """Rows ``start`` to ``stop`` (default: all) as a frame in the log schema (a copy)."""
         # Copies: the buffers keep growing if the run goes on.
-        values = self._numbers().copy()
-        codes = self._text_codes()
+        values = self._numbers()[start:stop].copy()
+        codes = self._text_codes()[start:stop]
         data: dict[str, Any] = {name: values[:, i] for i, name in enumerate(self.numeric)}
         for i, name in enumerate(self.text):
             words = np.array(list(self._vocab[i]) or [""], dtype=object)
@@ -125,7 +145,8 @@ def load_log(path: str | Path) -> tuple[pd.DataFrame, dict[str, Any]]:
     """Read a log and its metadata, checking the schema.
 
     Raises:
-        LogFormatError: Not a Parquet file, not a cocarry log, or columns missing.
+        LogFormatError: Not a Parquet file, not a cocarry log (no or malformed metadata),
+            columns missing or of the wrong type.
     """
     path = Path(path)
     try:
@@ -135,9 +156,25 @@ def load_log(path: str | Path) -> tuple[pd.DataFrame, dict[str, Any]]:
     raw = (table.schema.metadata or {}).get(_META_KEY)
     if raw is None:
         raise LogFormatError(f"{path}: no cocarry metadata; not a cocarry log")
-    metadata = json.loads(raw)
+    try:
+        metadata = json.loads(raw)
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise LogFormatError(f"{path}: the cocarry metadata is not valid JSON ({exc})") from None
+    if not isinstance(metadata, dict):
+        raise LogFormatError(
+            f"{path}: the cocarry metadata is a {type(metadata).__name__}, not a JSON object"
+        )
     frame = table.to_pandas()
     missing = [c for c in (*NUMERIC_NAMES, *TEXT_NAMES) if c not in frame.columns]
     if missing:
         raise LogFormatError(f"{path}: columns missing from the log schema: {', '.join(missing)}")
+    wrong = [
+        f"{c} ({frame[c].dtype})"
+        for c in NUMERIC_NAMES
+        if not pd.api.types.is_numeric_dtype(frame[c]) or pd.api.types.is_bool_dtype(frame[c])
+    ]
+    if wrong:
+        raise LogFormatError(
+            f"{path}: columns that must hold numbers hold something else: {', '.join(wrong)}"
+        )
     return frame, metadata

@@ -6,24 +6,19 @@ import json
 import logging
 import os
 import queue
-import shutil
 import threading
 import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-import pandas as pd
-
-from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
-from cocarry.analysis.run_log import load_log, save_log
+from cocarry.analysis.log_parts import LOG_NAME, PARTS, join_parts, rows_to_frame, write_part
 from cocarry.web.session_log import SessionLog
 
 logger = logging.getLogger(__name__)
 
-LOG_NAME = "log.parquet"
-PARTS = "parts"
+__all__ = ["LOG_NAME", "PARTS", "ParquetSessionLog", "join_parts", "recover_logs"]
+
 EVENTS = "events.jsonl"
 
 
@@ -104,45 +99,8 @@ class ParquetSessionLog(SessionLog):
             rows = self._queue.get()
             if rows is None:
                 return
-            path = self.folder / PARTS / f"part-{self._parts:06d}.parquet"
-            tmp = path.with_suffix(".tmp")
-            save_log(rows_to_frame(rows), tmp, self.metadata)
-            os.replace(tmp, path)
+            write_part(self.folder, self._parts, rows_to_frame(rows), self.metadata)
             self._parts += 1
-
-
-def rows_to_frame(rows: list[Mapping[str, float | str]]) -> pd.DataFrame:
-    """Rows of telemetry -> a frame with exactly the schema's columns (missing: NaN, "none")."""
-    data: dict[str, Any] = {}
-    for name in NUMERIC_NAMES:
-        data[name] = np.array([float(r.get(name, np.nan)) for r in rows], dtype=float)
-    for name in TEXT_NAMES:
-        data[name] = pd.Categorical([str(r.get(name, "none")) for r in rows])
-    return pd.DataFrame(data)
-
-
-def join_parts(folder: Path) -> Path | None:
-    """Join ``folder/parts/*.parquet`` into ``folder/log.parquet``; returns it (None: no rows)."""
-    folder = Path(folder)
-    parts = sorted((folder / PARTS).glob("part-*.parquet"))
-    target = folder / LOG_NAME
-    if not parts:
-        shutil.rmtree(folder / PARTS, ignore_errors=True)
-        return target if target.exists() else None
-    frames: list[pd.DataFrame] = []
-    metadata: dict[str, Any] = {}
-    for part in parts:
-        frame, metadata = load_log(part)
-        frames.append(frame)
-    joined = pd.concat(frames, ignore_index=True)
-    for name in TEXT_NAMES:
-        joined[name] = pd.Categorical(joined[name].astype(str))
-    metadata.pop("cocarry_schema", None)
-    tmp = folder / (LOG_NAME + ".tmp")
-    save_log(joined, tmp, metadata)
-    os.replace(tmp, target)
-    shutil.rmtree(folder / PARTS, ignore_errors=True)
-    return target
 
 
 def recover_logs(root: Path) -> list[Path]:

@@ -6,6 +6,7 @@ import argparse
 import json
 import logging
 import sys
+import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -67,6 +68,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         out=args.out,
         figures=not args.no_figures,
         progress=_progress(f"{args.scenario}", args.quiet),
+        force=args.force,
     )
     s = result.summary
     print(f"{result.scenario.name} (seed {s['seed']}, {s['follower']}, {args.backend})")
@@ -91,6 +93,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
             out=base / follower,
             figures=not args.no_figures,
             progress=_progress(f"{follower:>9}", args.quiet),
+            force=True,  # compare's own folders: each compare replaces the previous one
         )
         summaries[follower] = result.summary
     print(f"{args.scenario}, seed {summaries['proactive']['seed']}, backend {args.backend}")
@@ -144,15 +147,39 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _log_argument(path: Path | None) -> Path:
+    """The log a command reads: ``path`` (a log or a run folder), or the latest run's."""
+    from cocarry.analysis.log_parts import resolve_log
+    from cocarry.analysis.run_folder import RUNS_ROOT, latest_run
+
+    if path is None:
+        latest = latest_run(RUNS_ROOT)
+        if latest is None:
+            raise CocarryError(
+                f"no run under {RUNS_ROOT}/: `cocarry run` first, or name a log or run folder"
+            )
+        print(f"the latest run: {latest}/", file=sys.stderr)
+        path = latest
+    return resolve_log(path)
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
     from cocarry.analysis.figures import write_figures
     from cocarry.analysis.run_log import load_log
+    from cocarry.errors import LogFormatError
     from cocarry.scenario.scenario import Scenario
 
-    frame, metadata = load_log(args.log)
+    path = _log_argument(args.log)
+    frame, metadata = load_log(path)
+    if len(frame) < 2:
+        raise LogFormatError(f"{path}: {len(frame)} row(s): a figure needs at least 2")
     params = metadata.get("scenario_parameters")
-    scenario = Scenario.from_dict(params, source=str(args.log)) if params else Scenario()
-    out = args.out if args.out is not None else Path(args.log).parent / "figures"
+    if params is None:
+        scenario = Scenario()
+        print(f"{path}: no scenario in its metadata: the default world is drawn", file=sys.stderr)
+    else:
+        scenario = Scenario.from_dict(params, source=f"{path} (metadata scenario_parameters)")
+    out = args.out if args.out is not None else path.parent / "figures"
     paths = write_figures(
         frame,
         out,
@@ -186,7 +213,16 @@ def build_parser() -> argparse.ArgumentParser:
         description="A humanoid robot carrying a table with a person, proactively.",
     )
     parser.add_argument("--version", action="version", version=f"cocarry {__version__}")
-    parser.add_argument("-v", "--verbose", action="store_true", help="log events (INFO)")
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        action="count",
+        default=0,
+        help="show events as they happen (-v), and details (-vv); default: warnings only",
+    )
+    parser.add_argument(
+        "-q", "--quiet", dest="log_quiet", action="store_true", help="errors only, no progress"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     def common(p: argparse.ArgumentParser) -> None:
@@ -197,15 +233,37 @@ def build_parser() -> argparse.ArgumentParser:
             help=f"shipped scenario name or TOML file (default: {DEFAULT_SCENARIO}); "
             "see `cocarry scenarios`",
         )
-        p.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
-        p.add_argument("--backend", default="dyad", choices=["dyad", "mujoco"], help="simulator")
-        p.add_argument("--out", type=Path, default=None, help="output folder")
+        p.add_argument(
+            "--seed", type=int, default=None, help="seed (default: the scenario's, 0 if shipped)"
+        )
+        p.add_argument(
+            "--backend",
+            default="dyad",
+            choices=["dyad", "mujoco"],
+            help="simulator (default: %(default)s)",
+        )
+        p.add_argument(
+            "--out",
+            type=Path,
+            default=None,
+            help="output folder (default: a new runs/<scenario>-<follower>-<backend>-seed<n>)",
+        )
         p.add_argument("--no-figures", action="store_true", help="skip the figures")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
     p_run = sub.add_parser("run", help="run a scenario and write its log, summary and figures")
     common(p_run)
-    p_run.add_argument("--follower", choices=FOLLOWERS, default=None, help="follower planner")
+    p_run.add_argument(
+        "--follower",
+        choices=FOLLOWERS,
+        default=None,
+        help="follower planner (default: the scenario's, proactive in the shipped ones)",
+    )
+    p_run.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the run already in --out (kept until the new one is saved)",
+    )
     p_run.set_defaults(func=cmd_run)
 
     p_cmp = sub.add_parser(
@@ -220,10 +278,21 @@ def build_parser() -> argparse.ArgumentParser:
     common(p_eval)
     p_eval.add_argument("--partners", type=int, default=20, help="how many partners (default 20)")
     p_eval.set_defaults(func=cmd_evaluate, seed=0)
+    for action in p_eval._actions:
+        if action.dest == "seed":
+            action.help = "seed of the partner draw and of the runs (default: 0)"
 
     p_plot = sub.add_parser("plot", help="draw the figures of a saved log")
-    p_plot.add_argument("log", type=Path, help="a log.parquet written by `cocarry run`")
-    p_plot.add_argument("--out", type=Path, default=None, help="figure folder")
+    p_plot.add_argument(
+        "log",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="a run folder or its log.parquet (default: the latest run under runs/)",
+    )
+    p_plot.add_argument(
+        "--out", type=Path, default=None, help="figure folder (default: the run's figures/)"
+    )
     p_plot.set_defaults(func=cmd_plot)
 
     from cocarry.web.serve import add_serve_arguments, serve_command
@@ -240,24 +309,57 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    """SIGTERM stops a command as Ctrl-C does, so its results so far are saved.
+
+    A second SIGTERM while they are being saved is ignored (SIGKILL still stops the process;
+    the log streamed so far stays readable then too).
+    """
+    import signal
+
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    import signal
+
+    from cocarry.log_tally import configure_logging, reset_logging
+
     parser = build_parser()
     args = parser.parse_args(argv)
-    logging.basicConfig(
-        level=logging.INFO if args.verbose else logging.WARNING,
-        format="%(levelname)s %(name)s: %(message)s",
-    )
+    if args.log_quiet or not hasattr(args, "quiet"):
+        args.quiet = args.log_quiet
+    verbosity = -1 if args.log_quiet else args.verbose
+    tally, shown = configure_logging(verbosity)
     if args.command is None:
         parser.print_help()
         return 2
+    previous = signal.getsignal(signal.SIGTERM)
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    if in_main_thread:
+        signal.signal(signal.SIGTERM, _terminate)
     try:
         return int(args.func(args))
     except CocarryError as exc:
         print(f"cocarry: error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("cocarry: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        print(f"cocarry: {exc or 'interrupted'}", file=sys.stderr)
+        log_path = getattr(exc, "log", None)
+        kept = getattr(exc, "kept", None)
+        if kept is not None:
+            print(f"cocarry: the earlier run in {kept}/ is kept as it was", file=sys.stderr)
+        if log_path is not None:
+            print(f"cocarry: the log up to then is in {log_path}", file=sys.stderr)
         return 130
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGTERM, previous)
+        line = tally.summary(shown)
+        if line is not None and not args.quiet:
+            print(line, file=sys.stderr)
+        reset_logging()
 
 
 if __name__ == "__main__":

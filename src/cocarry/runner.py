@@ -16,7 +16,6 @@ from cocarry.analysis.atomic_write import (
     replace_atomically,
     write_text_atomically,
 )
-from cocarry.analysis.figures import write_figures
 from cocarry.analysis.log_schema import NUMERIC_NAMES
 from cocarry.analysis.log_stream import LogStream
 from cocarry.analysis.metrics import summarize
@@ -167,6 +166,8 @@ def run_scenario(
     summary = {**result.summary, "complete": True}
     write_text_atomically(folder.path("summary.json"), json.dumps(summary, indent=2) + "\n")
     if figures:
+        from cocarry.analysis.figures import write_figures  # matplotlib: only when drawing
+
         write_figures(
             result.frame,
             folder.path("figures"),

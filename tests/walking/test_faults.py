@@ -37,7 +37,7 @@ class FlakySolver(QPSolver):
 
 
 def test_saturation_logged_when_it_starts_and_stops(caplog) -> None:  # type: ignore[no-untyped-def]
-    caplog.set_level(logging.WARNING, logger="cocarry.walking")
+    caplog.set_level(logging.DEBUG, logger="cocarry.walking")
     refs = [(2.0, 0.0, 0.0)] * 300 + [(0.2, 0.0, 0.0)] * 300
     r = run(refs, PARAMS)
     assert r.states[0].reference_velocity_local == (PARAMS.max_forward_velocity_m_s, 0.0, 0.0)

@@ -30,6 +30,12 @@ _COLORS = {
 }
 
 
+def _running(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rows after the start-up (all rows if the log stops before it ends)."""
+    run = frame[frame["running"] > 0]
+    return run if len(run) >= 2 else frame
+
+
 def _switch_times(frame: pd.DataFrame) -> list[float]:
     role = frame["role"].astype(str).to_numpy()
     idx = np.flatnonzero(role[1:] != role[:-1]) + 1
@@ -79,7 +85,7 @@ def trajectory_figure(
     """Fig. 5: X against Xd in the plane, with walls, doors and table outlines."""
     fig, ax = plt.subplots(figsize=(7, 6))
     draw_world(ax, walls, doors)
-    run = frame[frame["running"] > 0]
+    run = _running(frame)
     length, width = table_size
     half = np.array([0.5 * length, 0.5 * width])
     step = max(1, len(run) // 14)
@@ -128,7 +134,7 @@ def trajectory_figure(
 
 def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
     """Fig. 6: frontal velocity, dX and dXd."""
-    run = frame[frame["running"] > 0]
+    run = _running(frame)
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     a1.plot(run["t"], run["v_frontal"], "k-", lw=1)
     a1.set_ylabel("dX frontal (m/s)")
@@ -144,7 +150,7 @@ def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
 
 def force_figure(frame: pd.DataFrame, path: Path) -> None:
     """Fig. 7: robot frontal force against the passive force -B dX."""
-    run = frame[frame["running"] > 0]
+    run = _running(frame)
     fig, ax = plt.subplots(figsize=(8, 3.5))
     ax.plot(run["t"], run["passive_force_frontal"], color="#aaaaaa", lw=1.5, label="passive -B dX")
     ax.plot(run["t"], run["force_frontal"], "k-", lw=1, label="robot force F")

@@ -111,14 +111,9 @@ class RunFolder:
                 f"{self.target} already holds a run: --force replaces it (the earlier run stays "
                 "until the new one is saved), or --out another folder"
             )
-        free = free_bytes(parent)
-        if free is not None and free < required_bytes:
-            raise OutputError(
-                f"cannot write {self.target}: {free / 1e6:.1f} MB free on its disk, the run "
-                f"needs about {required_bytes / 1e6:.1f} MB"
-            )
         self.staged = taken
         self.work = _staging(self.target) if taken else self.target
+        created = not self.work.exists()
         try:
             if self.staged:
                 shutil.rmtree(self.work, ignore_errors=True)
@@ -128,6 +123,14 @@ class RunFolder:
             probe.unlink()
         except OSError as exc:
             raise OutputError(describe_os_error(self.work, exc)) from None
+        free = free_bytes(self.work)
+        if free is not None and free < required_bytes:
+            if created:
+                shutil.rmtree(self.work, ignore_errors=True)
+            raise OutputError(
+                f"cannot write {self.target}: {free / 1e6:.1f} MB free on its disk, the run "
+                f"needs about {required_bytes / 1e6:.1f} MB"
+            )
 
     def path(self, name: str) -> Path:
         """Where the file ``name`` of the run goes now (the staging folder until commit)."""

@@ -67,14 +67,14 @@ class ReferenceSaturation:
             if clamped != value:
                 self._within[i] = 0
                 if not self.saturated[i]:
-                    logger.warning(
-                        "reference %s = %.3f saturated to %.3f", _AXES[i], value, clamped
-                    )
+                    # An episode is one line at INFO (the robot's limit held, a normal event);
+                    # its end is a detail (DEBUG). The CLI tallies both at the end of a run.
+                    logger.info("reference %s = %.3f saturated to %.3f", _AXES[i], value, clamped)
                     self.saturated[i] = True
             elif self.saturated[i]:
                 self._within[i] += 1
                 if self._within[i] >= self.release_ticks:
-                    logger.warning("reference %s back within limits (%.3f)", _AXES[i], value)
+                    logger.debug("reference %s back within limits (%.3f)", _AXES[i], value)
                     self.saturated[i] = False
             out.append(clamped)
         return (out[0], out[1], out[2])

@@ -63,7 +63,7 @@ def test_log_round_trip_and_schema(tmp_path):
     rec = _recorder()
     assert rec.rows == 20  # grew past its capacity
     values, texts = rec.row(-1)
-    assert texts == ("walk", "proactive", "follower", "walk", "leader", "none")
+    assert texts == ("walk", "proactive", "follower", "walk", "leader", "none", "none")
     assert np.isnan(values[len(BASE_NUMERIC_NAMES) :]).all()  # walking columns left empty
     frame = rec.frame()
     assert list(frame.columns) == [*NUMERIC_NAMES, *TEXT_NAMES]

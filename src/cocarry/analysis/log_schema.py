@@ -98,13 +98,22 @@ TEXT_COLUMNS: tuple[Column, ...] = (
     Column("intention", "-", "ground-truth primitive of the leader ('none' when unknown)"),
     Column("human_role", "-", "the partner's role: leader, follower, none"),
     Column("support_phase", "-", "walking support: double, left, right ('none' if no legs)"),
+    Column(
+        "joystick",
+        "-",
+        "the leader's input as the controller got it: pressed buttons joined by '+' (in the "
+        "order of devices.joystick_state.Button), 'released' or 'disconnected'; 'none' if not "
+        "recorded (`cocarry replay` reads it)",
+    ),
 )
 
 ALL_COLUMNS = NUMERIC_COLUMNS + WALKING_COLUMNS + TEXT_COLUMNS
 BASE_NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
 NUMERIC_NAMES = BASE_NUMERIC_NAMES + tuple(c.name for c in WALKING_COLUMNS)
 TEXT_NAMES = tuple(c.name for c in TEXT_COLUMNS)
-BASE_TEXT_NAMES = TEXT_NAMES[:-1]
+BASE_TEXT_NAMES = TEXT_NAMES[:-2]
+# Columns added after the first logs were written: filled ('none') when an older log lacks them.
+LATER_TEXT_NAMES = ("joystick",)
 
 
 def schema_markdown(extra: tuple[Column, ...] = ()) -> str:

@@ -14,7 +14,12 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from cocarry.analysis.log_schema import NUMERIC_NAMES, SCHEMA_VERSION, TEXT_NAMES
+from cocarry.analysis.log_schema import (
+    LATER_TEXT_NAMES,
+    NUMERIC_NAMES,
+    SCHEMA_VERSION,
+    TEXT_NAMES,
+)
 from cocarry.errors import InvalidParameter, LogFormatError
 
 _META_KEY = b"cocarry"
@@ -165,6 +170,9 @@ def load_log(path: str | Path) -> tuple[pd.DataFrame, dict[str, Any]]:
             f"{path}: the cocarry metadata is a {type(metadata).__name__}, not a JSON object"
         )
     frame = table.to_pandas()
+    for name in LATER_TEXT_NAMES:
+        if name not in frame.columns:
+            frame[name] = pd.Categorical(["none"] * len(frame))
     missing = [c for c in (*NUMERIC_NAMES, *TEXT_NAMES) if c not in frame.columns]
     if missing:
         raise LogFormatError(f"{path}: columns missing from the log schema: {', '.join(missing)}")

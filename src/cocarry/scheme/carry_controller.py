@@ -71,6 +71,7 @@ class CarryController:
         self._fault = False
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
+        self.joystick: JoystickState = RELEASED  # the last input given (logged, replayed)
         self.law.reset(pose)
 
     @property
@@ -130,6 +131,7 @@ class CarryController:
             joystick: The leader's input device state.
         """
         force = self._guard(force_measured, time_s)
+        self.joystick = joystick
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
                 estimating = time_s < self.params.mass_estimation_s - 1e-9

@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
+from cocarry.devices.joystick_text import joystick_text
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.scenario.scenario import Scenario
 from cocarry.scheme.carry_controller import CarryController, ControllerOutput
@@ -213,7 +214,8 @@ class RunMonitor:
                 values.extend(part.tolist())
             values.extend(walking.reference_velocity_local)
             values.append(float(walking.safe_stop))
-            texts = (*texts, str(walking.support_phase))
+        support = "none" if walking is None else str(walking.support_phase)
+        texts = (*texts, support, joystick_text(controller.joystick))
         self.recorder.append(values, texts)
 
 

@@ -192,6 +192,67 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_export(args: argparse.Namespace) -> int:
+    from cocarry.analysis.run_log import load_log
+    from cocarry.interop.rosbag_writer import write_rosbag
+
+    path = _log_argument(args.run)
+    frame, metadata = load_log(path)
+    out = args.out if args.out is not None else path.parent / "rosbag2"
+    counts = write_rosbag(frame, metadata, out)
+    print(f"{out}/: ROS 2 bag (MCAP), {sum(counts.values())} messages on {len(counts)} topics")
+    for topic, n in counts.items():
+        print(f"  {topic:<28} {n}")
+    return 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    import json
+
+    from cocarry.analysis.atomic_write import replace_atomically, write_text_atomically
+    from cocarry.analysis.run_folder import RUNS_ROOT, RunFolder, unique_folder
+    from cocarry.analysis.run_log import save_log
+    from cocarry.interop.bag_replay import replay_bag
+    from cocarry.scenario.loader import load_scenario
+
+    scenario = load_scenario(args.scenario) if args.scenario is not None else None
+    bag = Path(args.bag)
+    if args.out is not None:
+        RunFolder.check(args.out, force=args.force)  # before the replay: a clear error now
+    result = replay_bag(bag, args.topic, scenario, args.follower, args.joystick_topic)
+    if args.out is None:
+        name = f"replay-{result.scenario.name}-{result.follower}"
+        folder = RunFolder(unique_folder(RUNS_ROOT, name), create_parents=True)
+    else:
+        folder = RunFolder(args.out, force=args.force)
+    metadata = {
+        "scenario": result.scenario.name,
+        "seed": 0,
+        "follower": result.follower,
+        "backend": "replay",
+        "period_s": result.scenario.control.period_s,
+        "scenario_parameters": result.scenario.to_dict(),
+        "complete": True,
+        "replayed_bag": str(bag),
+        "wrench_topic": result.wrench_topic,
+        "joystick_topic": result.joystick_topic,
+    }
+    replace_atomically(folder.path("log.parquet"), lambda t: save_log(result.frame, t, metadata))
+    summary = {k: v for k, v in metadata.items() if k != "scenario_parameters"}
+    summary |= {"ticks": result.ticks, "x_error_m": result.x_error_m}
+    write_text_atomically(folder.path("summary.json"), json.dumps(summary, indent=2) + "\n")
+    done = folder.commit()
+    print(f"replayed {result.ticks} ticks of {result.wrench_topic} through the controller")
+    print(
+        f"  ({result.scenario.name}, {result.follower} follower, joystick: "
+        f"{result.joystick_topic or 'released'})"
+    )
+    if result.x_error_m is not None:
+        print(f"  max |X - X recorded in the bag| = {result.x_error_m:.3g} m")
+    print(f"outputs in {done}/ (log.parquet: what the controller commanded, summary.json)")
+    return 0
+
+
 def cmd_scenarios(args: argparse.Namespace) -> int:
     from cocarry.scenario.loader import load_scenario
 
@@ -294,6 +355,60 @@ def build_parser() -> argparse.ArgumentParser:
         "--out", type=Path, default=None, help="figure folder (default: the run's figures/)"
     )
     p_plot.set_defaults(func=cmd_plot)
+
+    p_export = sub.add_parser("export", help="write a run in another format (a ROS 2 bag)")
+    p_export.add_argument(
+        "run",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="a run folder or its log.parquet (default: the latest run under runs/)",
+    )
+    p_export.add_argument(
+        "--format",
+        choices=["rosbag2"],
+        default="rosbag2",
+        help="rosbag2: a ROS 2 bag, MCAP storage, standard messages (default: %(default)s)",
+    )
+    p_export.add_argument(
+        "--out", type=Path, default=None, help="the bag's folder (default: RUN/rosbag2)"
+    )
+    p_export.set_defaults(func=cmd_export)
+
+    from cocarry.interop.bag_topics import DEFAULT_WRENCH_TOPIC
+
+    p_replay = sub.add_parser(
+        "replay", help="feed a bag's recorded wrench stream through the controller, offline"
+    )
+    p_replay.add_argument("bag", type=Path, help="a ROS 2 bag folder (MCAP or SQLite)")
+    p_replay.add_argument(
+        "--topic",
+        default=DEFAULT_WRENCH_TOPIC,
+        help="the geometry_msgs/WrenchStamped topic: the force the hands apply on the object, "
+        "world frame (default: %(default)s)",
+    )
+    p_replay.add_argument(
+        "--scenario",
+        default=None,
+        help="the controller's parameters: shipped scenario or TOML (default: the bag's own)",
+    )
+    p_replay.add_argument(
+        "--follower", choices=FOLLOWERS, default=None, help="(default: the bag's or scenario's)"
+    )
+    p_replay.add_argument(
+        "--joystick-topic",
+        default=None,
+        help="sensor_msgs/Joy topic of the leader (default: /cocarry/joystick if the bag has "
+        "it, else released)",
+    )
+    p_replay.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output folder (default: a new runs/replay-<bag>-bag-offline-seed0)",
+    )
+    p_replay.add_argument("--force", action="store_true", help="replace the run in --out")
+    p_replay.set_defaults(func=cmd_replay)
 
     from cocarry.web.serve import add_serve_arguments, serve_command
 

@@ -101,6 +101,17 @@ def estimated_bytes(scenario: Scenario) -> int:
     return int(2 * rows * 8 * len(NUMERIC_NAMES)) + _FIGURES_BYTES
 
 
+def _save_partial(
+    folder: RunFolder, stream: LogStream | None, metadata: dict[str, Any], why: dict[str, Any]
+) -> Path | None:
+    """The log and a summary of a run stopped before its end (interrupted or failed)."""
+    log = stream.finish({"complete": False, **why}) if stream is not None else None
+    partial = {**metadata, "complete": False, **why}
+    partial.pop("scenario_parameters")
+    write_text_atomically(folder.path("summary.json"), json.dumps(partial, indent=2) + "\n")
+    return log
+
+
 def run_scenario(
     name_or_path: str | Path,
     seed: int | None = None,
@@ -152,11 +163,13 @@ def run_scenario(
         sim.run(progress)
     except KeyboardInterrupt:
         time_s = float(getattr(sim, "time_s", 0.0))
-        log = stream.finish({"complete": False, "interrupted_at_s": time_s}) if stream else None
-        partial = {**metadata, "complete": False, "interrupted_at_s": time_s}
-        partial.pop("scenario_parameters")
-        write_text_atomically(folder.path("summary.json"), json.dumps(partial, indent=2) + "\n")
+        log = _save_partial(folder, stream, metadata, {"interrupted_at_s": time_s})
         raise RunInterrupted(time_s, log, folder.target if folder.staged else None) from None
+    except Exception as exc:
+        # A failure inside the simulation: its log up to then is kept, then the error goes on.
+        time_s = float(getattr(sim, "time_s", 0.0))
+        _save_partial(folder, stream, metadata, {"failed_at_s": time_s, "error": str(exc)})
+        raise
     result = RunResult(scenario, _summarize(sim, scenario, backend), sim.frame(), None)
     if stream is not None:
         stream.finish()

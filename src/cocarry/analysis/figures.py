@@ -14,6 +14,7 @@ import pandas as pd
 from matplotlib.patches import Circle, Polygon
 
 from cocarry.analysis.atomic_write import replace_folder_atomically
+from cocarry.analysis.landed_footsteps import landed_footsteps
 from cocarry.errors import LogFormatError
 from cocarry.planning.primitive import Primitive
 from cocarry.simulation.world.collision import rectangle_corners
@@ -196,24 +197,6 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
     _save(fig, path)
 
 
-def _footprints(frame: pd.DataFrame, side: str) -> list[tuple[float, float, float]]:
-    """The distinct poses where a foot stood (flat on the ground)."""
-    x = frame[f"{side}_foot_x"].to_numpy()
-    y = frame[f"{side}_foot_y"].to_numpy()
-    z = frame[f"{side}_foot_z"].to_numpy()
-    yaw = frame[f"{side}_foot_yaw"].to_numpy()
-    steps: list[tuple[float, float, float]] = []
-    for i in np.flatnonzero(np.isfinite(x) & (np.abs(z) < 1e-6)):
-        pose = (float(x[i]), float(y[i]), float(yaw[i]))
-        if (
-            not steps
-            or np.hypot(pose[0] - steps[-1][0], pose[1] - steps[-1][1]) > 0.01
-            or abs(pose[2] - steps[-1][2]) > 0.02
-        ):
-            steps.append(pose)
-    return steps
-
-
 def walking_figure(
     frame: pd.DataFrame,
     walls: Sequence[Wall],
@@ -228,7 +211,7 @@ def walking_figure(
     draw_world(ax, walls, doors)
     half = np.array(foot_size) / 2
     for side, color in (("left", "#1f77b4"), ("right", "#d62728")):
-        for x, y, yaw in _footprints(frame, side):
+        for _, x, y, yaw in landed_footsteps(frame, side):
             corners = rectangle_corners(np.array([x, y]), half, yaw)
             ax.add_patch(Polygon(corners, closed=True, fill=False, ec=color, lw=0.8))
         ax.plot([], [], color=color, lw=0.8, label=f"{side} footsteps")

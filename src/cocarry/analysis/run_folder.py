@@ -30,7 +30,11 @@ def default_run_folder(
 
     Each run gets its own folder by default, so no run replaces another one unasked.
     """
-    base = f"{scenario}-{follower}-{backend}-seed{seed}"
+    return unique_folder(root, f"{scenario}-{follower}-{backend}-seed{seed}")
+
+
+def unique_folder(root: Path, base: str) -> Path:
+    """``root/base``, or ``root/base-2``, ``-3``... if taken."""
     folder = Path(root) / base
     n = 1
     while folder.exists() or _staging(folder).exists():
@@ -93,24 +97,13 @@ class RunFolder:
         self.target = Path(target)
         self.before_step = before_step or (lambda step: None)
         _recover_swap(self.target)
-        if self.target.exists() and not self.target.is_dir():
-            raise OutputError(f"{self.target} is an existing file, not a folder: give a folder")
+        taken = self.check(self.target, force, create_parents)
         parent = self.target.absolute().parent
         if not parent.is_dir():
-            if not create_parents:
-                raise OutputError(
-                    f"cannot write {self.target}: its parent folder {parent} does not exist"
-                )
             try:
                 parent.mkdir(parents=True, exist_ok=True)
             except OSError as exc:
                 raise OutputError(describe_os_error(parent, exc)) from None
-        taken = self.target.is_dir() and any(self.target.iterdir())
-        if taken and not force:
-            raise OutputError(
-                f"{self.target} already holds a run: --force replaces it (the earlier run stays "
-                "until the new one is saved), or --out another folder"
-            )
         self.staged = taken
         self.work = _staging(self.target) if taken else self.target
         created = not self.work.exists()
@@ -131,6 +124,28 @@ class RunFolder:
                 f"cannot write {self.target}: {free / 1e6:.1f} MB free on its disk, the run "
                 f"needs about {required_bytes / 1e6:.1f} MB"
             )
+
+    @staticmethod
+    def check(target: Path, force: bool = False, create_parents: bool = False) -> bool:
+        """The checks of the constructor that create nothing; returns whether ``target``
+        already holds a run.
+
+        Raises:
+            OutputError: As the constructor.
+        """
+        target = Path(target)
+        if target.exists() and not target.is_dir():
+            raise OutputError(f"{target} is an existing file, not a folder: give a folder")
+        parent = target.absolute().parent
+        if not parent.is_dir() and not create_parents:
+            raise OutputError(f"cannot write {target}: its parent folder {parent} does not exist")
+        taken = target.is_dir() and any(target.iterdir())
+        if taken and not force:
+            raise OutputError(
+                f"{target} already holds a run: --force replaces it (the earlier run stays "
+                "until the new one is saved), or --out another folder"
+            )
+        return taken
 
     def path(self, name: str) -> Path:
         """Where the file ``name`` of the run goes now (the staging folder until commit)."""

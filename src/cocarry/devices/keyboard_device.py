@@ -42,12 +42,15 @@ class KeyboardDevice(InputDevice):
     then returns a disconnected state with nothing pressed.
     """
 
-    def __init__(self, parameters: KeyboardParameters | None = None) -> None:
+    def __init__(
+        self, parameters: KeyboardParameters | None = None, connected: bool = True
+    ) -> None:
         self.parameters = parameters if parameters is not None else KeyboardParameters()
         self._buttons = self.parameters.mapping.buttons()
         self._latch = ButtonLatch()
         self._taps: dict[str, float] = {}  # key -> hold deadline [s]
-        self._connected = True
+        # Whether a source is present at start (False: none yet, which is not a loss).
+        self._connected = connected
 
     def key_down(self, key: str) -> bool:
         """A key went down. Returns whether it is mapped."""

@@ -50,11 +50,10 @@ class LiveRun:
         self.session = session
         self.parameters = parameters if parameters is not None else WebParameters()
         self._log_factory = log_factory if log_factory is not None else _null_log
-        self.keyboard = KeyboardDevice()
+        self.keyboard = KeyboardDevice(connected=False)  # nobody controls yet (not a loss)
         self.watchdog = TimeoutWatchdog(
             self.keyboard, TimeoutWatchdogParameters(self.parameters.input_timeout_s), clock
         )
-        self.keyboard.set_connected(False)  # nobody controls yet
         self.running = False
         self.mode = "pilot"
         self.scenario = session.scenarios()[0]
@@ -130,6 +129,9 @@ class LiveRun:
 
     def tick(self) -> None:
         """One control period: read the input, step the session if running, log."""
+        if not self.keyboard.connected:
+            # No controlling page: nothing can time out (no "input lost" before one came).
+            self.watchdog.kick()
         state = self.watchdog.read(self.session.time_s, {})
         if self.watchdog.timed_out and self.keyboard.connected:
             self._loss_reason = "no message within the timeout"

@@ -6,6 +6,7 @@ import json
 import logging
 import os
 import queue
+import shutil
 import threading
 import time
 from collections.abc import Mapping
@@ -47,6 +48,7 @@ class ParquetSessionLog(SessionLog):
         self._rows: list[Mapping[str, float | str]] = []
         self._parts = 0
         self._closed = False
+        self._events_written = 0
         self._events = (self.folder / EVENTS).open("a", encoding="utf-8")
         self._queue: queue.Queue[list[Mapping[str, float | str]] | None] = queue.Queue()
         self._writer = threading.Thread(target=self._write_parts, daemon=True)
@@ -79,6 +81,7 @@ class ParquetSessionLog(SessionLog):
             return
         record = {"t": time_s, "event": kind, "detail": detail, "wall_time": time.time()}
         self._events.write(json.dumps(record) + "\n")
+        self._events_written += 1
         self._events.flush()
         os.fsync(self._events.fileno())
 
@@ -92,7 +95,9 @@ class ParquetSessionLog(SessionLog):
         self._queue.put(None)
         self._writer.join()
         self._events.close()
-        join_parts(self.folder)
+        if join_parts(self.folder) is None and self._events_written == 0:
+            # Nothing happened (e.g. the server could not bind its port): no empty run folder.
+            shutil.rmtree(self.folder, ignore_errors=True)
 
     def _write_parts(self) -> None:
         while True:

@@ -10,6 +10,7 @@ import signal
 from collections.abc import Callable
 from pathlib import Path
 
+from cocarry.errors import CocarryError
 from cocarry.web.dyad_session import DyadSession
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
@@ -28,7 +29,12 @@ def add_serve_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--host", default=defaults.host, help="address to bind (default: %(default)s)"
     )
-    parser.add_argument("--port", type=int, default=defaults.port, help="TCP port, 0: any free one")
+    parser.add_argument(
+        "--port",
+        type=int,
+        default=defaults.port,
+        help="TCP port, 0: any free one (default: %(default)s)",
+    )
     parser.add_argument(
         "--frame-rate", type=float, default=defaults.frame_rate_hz, help="frames/s to the pages"
     )
@@ -69,7 +75,15 @@ async def serve(
     """Serve until SIGINT/SIGTERM (or ``stop`` is set), then close the logs cleanly."""
     run = LiveRun(session_factory(), parameters, log_factory)
     server = WebServer(run, parameters, token)
-    await server.start()
+    try:
+        await server.start()
+    except OSError as exc:
+        await server.stop()
+        where = f"{parameters.host}:{parameters.port}"
+        raise CocarryError(
+            f"cannot serve on {where}: {exc.strerror or exc} (another server on that port? "
+            "--port 0 picks a free one)"
+        ) from None
     print(f"cocarry live: watch at {server.url}", flush=True)
     print(f"cocarry live: control at {server.control_url}", flush=True)
     print("(the token is for this session only; spectators need none)", flush=True)

@@ -139,7 +139,8 @@ def test_short_walk_with_the_table_succeeds() -> None:
 
 @pytest.mark.skipif(
     os.environ.get("MUJOCO_GL") not in ("egl", "osmesa"),
-    reason="offscreen rendering needs MUJOCO_GL=egl or osmesa (and libegl1 or libosmesa6)",
+    reason="offscreen rendering: run with MUJOCO_GL=egl (e.g. `MUJOCO_GL=egl make test`; "
+    "Debian/Ubuntu: apt-get install libegl1) or MUJOCO_GL=osmesa (libosmesa6)",
 )
 def test_render_a_few_frames(tmp_path) -> None:
     from cocarry.simulation.mujoco.run_renderer import render_run

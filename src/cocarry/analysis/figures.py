@@ -43,15 +43,44 @@ def _switch_times(frame: pd.DataFrame) -> list[float]:
     return [float(frame["t"].iloc[i]) for i in idx]
 
 
-def _mark_switches(ax: plt.Axes, frame: pd.DataFrame) -> None:
+_LEADER_SHADE = "#fff3c4"
+
+
+def _leader_spans(frame: pd.DataFrame) -> list[tuple[float, float]]:
+    """(start, end) [s] of the stretches where the robot leads."""
+    leads = (frame["role"].astype(str).to_numpy() == "leader").astype(int)
+    t = frame["t"].to_numpy()
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], leads, [0]))))
+    return [
+        (float(t[a]), float(t[min(b, len(t) - 1)]))
+        for a, b in zip(edges[::2], edges[1::2], strict=True)
+    ]
+
+
+def _mark_switches(ax: plt.Axes, frame: pd.DataFrame, label: bool = True) -> None:
+    """Role switches as dotted lines; the leader phase shaded and named."""
+    for start, end in _leader_spans(frame):
+        ax.axvspan(start, end, color=_LEADER_SHADE, zorder=0, lw=0)
+        if label:
+            ax.text(
+                end,
+                ax.get_ylim()[1],
+                "robot leads ",
+                ha="right",
+                va="top",
+                fontsize=8,
+                color="#8a6d00",
+            )
     for t in _switch_times(frame):
         ax.axvline(t, color="k", ls=":", lw=1)
-        ax.text(t, ax.get_ylim()[1], " role switch", va="top", fontsize=8)
+        if label:
+            ax.text(t, ax.get_ylim()[1], " role switch", va="top", fontsize=8)
 
 
 def _save(fig: plt.Figure, path: Path) -> None:
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    # bbox "tight": legends placed outside the axes are kept, blank margins dropped.
+    fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -60,7 +89,8 @@ def _finish_top_view(ax: plt.Axes, title: str) -> None:
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title)
-    ax.legend(loc="best", fontsize=8)
+    # Outside the axes, so it never covers a wall or the path.
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, borderaxespad=0.0)
     ax.autoscale_view()
 
 
@@ -83,20 +113,29 @@ def trajectory_figure(
     path: Path,
     footprints: tuple[float, float] = (0.3, 0.25),
 ) -> None:
-    """Fig. 5: X against Xd in the plane, with walls, doors and table outlines."""
-    fig, ax = plt.subplots(figsize=(7, 6))
+    """Fig. 5: X against Xd in the plane, with walls, doors, the table and both bodies; below,
+    the deviation X - Xd over time (the admittance's compliance, too small to see on the map).
+    """
+    fig, (ax, dev) = plt.subplots(
+        2, 1, figsize=(8.5, 8.2), gridspec_kw={"height_ratios": [3.2, 1.0]}
+    )
     draw_world(ax, walls, doors)
     run = _running(frame)
     length, width = table_size
     half = np.array([0.5 * length, 0.5 * width])
     step = max(1, len(run) // 14)
+    robot_color, partner_color, table_color = "#ff9f40", "#40a0ff", "#bbbbbb"
     for _, row in run.iloc[::step].iterrows():
         yaw = row["hands_yaw"]
         u = np.array([np.cos(yaw), np.sin(yaw)])
         center = np.array([row["hands_x"], row["hands_y"]]) + half[0] * u
         ax.add_patch(
             Polygon(
-                rectangle_corners(center, half, yaw), closed=True, fill=False, ec="#bbbbbb", lw=0.8
+                rectangle_corners(center, half, yaw),
+                closed=True,
+                fill=False,
+                ec=table_color,
+                lw=0.8,
             )
         )
         ax.add_patch(
@@ -104,7 +143,7 @@ def trajectory_figure(
                 (row["robot_body_x"], row["robot_body_y"]),
                 footprints[0],
                 fill=False,
-                ec="#ff9f40",
+                ec=robot_color,
                 lw=0.6,
             )
         )
@@ -114,22 +153,39 @@ def trajectory_figure(
                     (row["human_body_x"], row["human_body_y"]),
                     footprints[1],
                     fill=False,
-                    ec="#40a0ff",
+                    ec=partner_color,
                     lw=0.6,
                 )
             )
+    # Legend entries of the bodies drawn as patches above (every body named).
+    ax.plot([], [], "s", mfc="none", mec=table_color, ms=9, label="table (every few s)")
+    ax.plot([], [], "o", mfc="none", mec=robot_color, ms=9, label="robot footprint")
+    if np.isfinite(run["human_body_x"]).any():
+        ax.plot([], [], "o", mfc="none", mec=partner_color, ms=9, label="partner footprint")
+    ax.plot([], [], "s", color="#444444", ms=7, label="walls")
     ax.plot(run["X_x"], run["X_y"], "k-", lw=1.5, label="X (admittance output)")
-    ax.plot(run["Xd_x"], run["Xd_y"], ":", color="#56b4e9", lw=2, label="Xd (planner)")
+    ax.plot(run["Xd_x"], run["Xd_y"], "--", color="#56b4e9", lw=1.2, label="Xd (planner)")
     hit = run[(run["collision_table"] + run["collision_robot"] + run["collision_human"]) > 0]
     if len(hit):
         ax.plot(hit["X_x"], hit["X_y"], "rx", ms=4, label="collision")
     ax.plot(run["X_x"].iloc[0], run["X_y"].iloc[0], "o", color="gold", label="start")
     ax.plot(run["X_x"].iloc[-1], run["X_y"].iloc[-1], "o", color="red", label="end")
-    switches = _switch_times(run)
-    for t in switches:
+    for i, t in enumerate(_switch_times(run)):
         row = run[run["t"] >= t].iloc[0]
-        ax.plot(row["X_x"], row["X_y"], "s", color="k", mfc="none", label="role switch")
+        label = "role switch" if i == 0 else None
+        ax.plot(row["X_x"], row["X_y"], "s", color="k", mfc="none", ms=8, label=label)
     _finish_top_view(ax, "Object trajectory: X and Xd (cf. Fig. 5)")
+    t = run["t"].to_numpy()
+    dx = (run["X_x"] - run["Xd_x"]).to_numpy()
+    dy = (run["X_y"] - run["Xd_y"]).to_numpy()
+    dev.plot(t, 100 * dx, color="#0072b2", lw=1, label="x")
+    dev.plot(t, 100 * dy, color="#d55e00", lw=1, label="y")
+    dev.set_ylabel("X - Xd (cm)")
+    dev.set_xlabel("t (s)")
+    dev.grid(alpha=0.3)
+    dev.set_title("Deviation of X from Xd: the admittance yielding to the forces", fontsize=10)
+    _mark_switches(dev, run, label=False)
+    dev.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, borderaxespad=0.0)
     _save(fig, path)
 
 
@@ -150,23 +206,43 @@ def velocity_figure(frame: pd.DataFrame, path: Path) -> None:
 
 
 def force_figure(frame: pd.DataFrame, path: Path) -> None:
-    """Fig. 7: robot frontal force against the passive force -B dX."""
+    """Fig. 7: robot frontal force against the passive force -B dX.
+
+    -B dX is a counterfactual: the force a purely passive follower would apply along the same
+    motion. While the robot follows it is the paper's comparison; while the robot leads there
+    is no follower to compare with, so it is drawn dashed there and named so.
+    """
     run = _running(frame)
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    ax.plot(run["t"], run["passive_force_frontal"], color="#aaaaaa", lw=1.5, label="passive -B dX")
-    ax.plot(run["t"], run["force_frontal"], "k-", lw=1, label="robot force F")
+    fig, ax = plt.subplots(figsize=(8.5, 3.8))
+    t = run["t"].to_numpy()
+    passive = run["passive_force_frontal"].to_numpy()
+    leads = run["role"].astype(str).to_numpy() == "leader"
+    follows = np.where(leads, np.nan, passive)
+    ax.plot(t, follows, color="#999999", lw=1.5, label="passive -B dX (a passive follower)")
+    if leads.any():
+        counterfactual = np.where(leads, passive, np.nan)
+        ax.plot(
+            t,
+            counterfactual,
+            "--",
+            color="#bbbbbb",
+            lw=1.2,
+            label="-B dX while the robot leads (counterfactual only)",
+        )
+    ax.plot(t, run["force_frontal"], "k-", lw=1, label="robot force F")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("frontal force (N)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     _mark_switches(ax, run)
     ax.set_title("Force applied by the robot on the frontal axis (cf. Fig. 7)")
     _save(fig, path)
 
 
 def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
-    """The primitive the robot plays against the leader's ground-truth intention."""
-    fig, ax = plt.subplots(figsize=(8, 2.6))
+    """The primitive the robot plays against the reference: the partner's intended primitive
+    while the partner leads, the joystick's command while the robot leads."""
+    fig, ax = plt.subplots(figsize=(8.5, 2.8))
     t = frame["t"].to_numpy()
     for row, column in ((1, "primitive"), (0, "intention")):
         words = frame[column].astype(str).to_numpy()
@@ -181,7 +257,17 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
                 color=_COLORS.get(words[a], "#eeeeee"),
                 edgecolor="none",
             )
-    ax.set_yticks([0, 1], ["intention (truth)", "robot primitive"])
+    spans = _leader_spans(frame)
+    ax.set_yticks([0, 1], ["reference", "robot primitive"])
+    ax.set_ylim(-0.9, 1.9)
+    for start, end in spans:
+        ax.text(
+            0.5 * (start + end), -0.78, "joystick command (robot leads)", ha="center", fontsize=7
+        )
+    follower_end = spans[0][0] if spans else t[-1]
+    ax.text(
+        0.5 * (t[0] + follower_end), -0.78, "partner's intention (truth)", ha="center", fontsize=7
+    )
     handles = [plt.Rectangle((0, 0), 1, 1, color=_COLORS[p.value]) for p in Primitive]
     ax.legend(
         handles,
@@ -189,11 +275,13 @@ def primitive_figure(frame: pd.DataFrame, path: Path) -> None:
         ncol=5,
         fontsize=7,
         loc="upper center",
-        bbox_to_anchor=(0.5, -0.35),
+        bbox_to_anchor=(0.5, -0.3),
     )
     ax.set_xlabel("t (s)")
-    _mark_switches(ax, frame)
-    ax.set_title("Primitive timeline")
+    _mark_switches(ax, frame, label=False)
+    for ts in _switch_times(frame):
+        ax.text(ts, 1.85, " role switch", va="top", fontsize=8)
+    ax.set_title("Primitive timeline: what the robot plays, and what it should play")
     _save(fig, path)
 
 
@@ -218,6 +306,7 @@ def walking_figure(
     ax.plot(frame["zmp_x"], frame["zmp_y"], color="#2ca02c", lw=0.6, label="ZMP")
     ax.plot(frame["com_x"], frame["com_y"], "k-", lw=1.2, label="CoM")
     ax.plot(frame["hands_x"], frame["hands_y"], ":", color="#ff7f0e", lw=1.2, label="hands X")
+    ax.plot([], [], "s", color="#444444", ms=7, label="walls")
     _finish_top_view(ax, "Walking: footsteps, CoM and ZMP")
     _save(fig, path)
     return True

@@ -170,8 +170,8 @@ def trajectory_figure(
         ax.plot(hit["X_x"], hit["X_y"], "rx", ms=4, label="collision")
     ax.plot(run["X_x"].iloc[0], run["X_y"].iloc[0], "o", color="gold", label="start")
     ax.plot(run["X_x"].iloc[-1], run["X_y"].iloc[-1], "o", color="red", label="end")
-    for i, t in enumerate(_switch_times(run)):
-        row = run[run["t"] >= t].iloc[0]
+    for i, switch_s in enumerate(_switch_times(run)):
+        row = run[run["t"] >= switch_s].iloc[0]
         label = "role switch" if i == 0 else None
         ax.plot(row["X_x"], row["X_y"], "s", color="k", mfc="none", ms=8, label=label)
     _finish_top_view(ax, "Object trajectory: X and Xd (cf. Fig. 5)")

@@ -84,14 +84,20 @@ def simulate(
 
 
 def log_metadata(scenario: Scenario, sim: Simulator, backend: str) -> dict[str, Any]:
-    """The metadata stored in a run's log (what ``plot``, ``export`` and ``replay`` read)."""
+    """The metadata stored in a run's log (what ``plot``, ``export`` and ``replay`` read).
+
+    ``scenario_parameters`` are the controller's: a host that adapts the scenario to its robot
+    (the MuJoCo humanoid carries at its own height, ``carry_scenario``) stores the adapted one,
+    so that a replay builds the same controller.
+    """
+    controller_scenario: Scenario = getattr(sim, "carry_scenario", scenario)
     return {
         "scenario": scenario.name,
         "seed": sim.seed,
         "follower": sim.follower,
         "backend": backend,
         "period_s": scenario.control.period_s,
-        "scenario_parameters": scenario.to_dict(),
+        "scenario_parameters": controller_scenario.to_dict(),
     }
 
 

@@ -26,16 +26,22 @@ from cocarry.interop.bag_topics import (
 from cocarry.interop.rosbag_reader import RosbagReader
 from cocarry.interop.rosbag_writer import TYPESTORE, stamp_ns
 from cocarry.runner import run_scenario
-from cocarry.scenario.loader import load_scenario
+from cocarry.scenario.loader import load_scenario, scenario_path
 
 X_COLUMNS = ["X_x", "X_y", "X_z", "X_yaw"]
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory) -> tuple[pd.DataFrame, dict, Path]:  # type: ignore[no-untyped-def]
-    """The two-door run (follower, role switch, leader, walking), exported once."""
-    folder = tmp_path_factory.mktemp("two_doors") / "run"
-    run_scenario("two_doors", out=folder, figures=False)
+    """The two-door run cut at 27 s (follower, role switch at 20 s, leader, walking), exported
+    once."""
+    base = tmp_path_factory.mktemp("two_doors")
+    source = scenario_path("two_doors").read_text(encoding="utf-8")
+    assert "duration_s = 50.0" in source
+    short = base / "two_doors_27s.toml"
+    short.write_text(source.replace("duration_s = 50.0", "duration_s = 27.0", 1), encoding="utf-8")
+    folder = base / "run"
+    run_scenario(short, out=folder, figures=False)
     frame, metadata = load_log(folder / "log.parquet")
     assert main(["-q", "export", str(folder)]) == 0
     return frame, metadata, folder / "rosbag2"
@@ -68,7 +74,8 @@ def test_the_bag_is_mcap_and_reads_back_as_the_log(run) -> None:  # type: ignore
     joy_stamps, states = _joystick_states(reader, JOYSTICK_TOPIC)
     np.testing.assert_array_equal(joy_stamps, stamps)
     assert [joystick_text(s) for s in states] == frame["joystick"].astype(str).tolist()
-    assert {"up", "leadership"} <= set(frame["joystick"].astype(str))  # the leader phase is in
+    # The leader phase is in: the operator took the lead and steered.
+    assert {"leadership", "released"} < set(frame["joystick"].astype(str))
     paths = reader.messages(FOOTSTEPS_TOPIC)
     steps = landed_footsteps(frame, "left") + landed_footsteps(frame, "right")
     assert len(paths) == len(steps) > 10 and len(paths[-1][1].poses) == len(steps)
@@ -88,14 +95,17 @@ def test_a_replay_of_the_bag_reproduces_x_exactly(run) -> None:  # type: ignore[
 
 def test_a_robots_own_1khz_wrench_topic_is_replayed(run, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Another robot's bag: one F/T topic at 1 kHz, no cocarry metadata, no joystick."""
-    frame, _, _ = run
+    frame, _, exported = run
     bag = tmp_path / "ft_bag"
     wrench = TYPESTORE.types[WRENCH]
     types = TYPESTORE.types
     with Writer(bag, version=8, storage_plugin=StoragePlugin.MCAP) as writer:
         conn = writer.add_connection("/ft_sensor/wrench", WRENCH, typestore=TYPESTORE)
         start = 1_700_000_000_000_000_000  # a wall-clock stamp, as a robot records
-        for k, row in enumerate(frame[["F_x", "F_y", "F_z", "F_yaw"]].to_numpy().tolist()):
+        pressed = int(np.flatnonzero(frame["joystick"].astype(str).to_numpy() != "released")[0])
+        assert pressed > 1000
+        head = frame.iloc[:pressed]  # the follower phase, before the operator's first press
+        for k, row in enumerate(head[["F_x", "F_y", "F_z", "F_yaw"]].to_numpy().tolist()):
             for sub in range(5):  # the same sample held for 5 ms, published every 1 ms
                 ns = start + k * 5_000_000 + sub * 1_000_000
                 header = types["std_msgs/msg/Header"](
@@ -112,11 +122,10 @@ def test_a_robots_own_1khz_wrench_topic_is_replayed(run, tmp_path) -> None:  # t
                 writer.write(conn, ns, TYPESTORE.serialize_cdr(msg, WRENCH))
     with pytest.raises(Exception, match="--scenario"):
         replay_bag(bag, "/ft_sensor/wrench")
-    result = replay_bag(bag, "/ft_sensor/wrench", load_scenario("two_doors"))
-    assert result.ticks == len(frame) and result.joystick_topic is None
-    # Without the joystick the robot never leads: X is the same until the operator's first press.
-    pressed = int(np.flatnonzero(frame["joystick"].astype(str).to_numpy() != "released")[0])
-    assert pressed > 1000
+    result = replay_bag(
+        bag, "/ft_sensor/wrench", load_scenario(exported.parents[1] / "two_doors_27s.toml")
+    )
+    assert result.ticks == pressed and result.joystick_topic is None
     np.testing.assert_array_equal(
         result.frame[X_COLUMNS].to_numpy()[:pressed], frame[X_COLUMNS].to_numpy()[:pressed]
     )

@@ -207,12 +207,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    import json
-
-    from cocarry.analysis.atomic_write import replace_atomically, write_text_atomically
     from cocarry.analysis.run_folder import RUNS_ROOT, RunFolder, unique_folder
-    from cocarry.analysis.run_log import save_log
-    from cocarry.interop.bag_replay import replay_bag
+    from cocarry.interop.bag_replay import replay_bag, write_replay
     from cocarry.scenario.loader import load_scenario
 
     scenario = load_scenario(args.scenario) if args.scenario is not None else None
@@ -225,22 +221,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         folder = RunFolder(unique_folder(RUNS_ROOT, name), create_parents=True)
     else:
         folder = RunFolder(args.out, force=args.force)
-    metadata = {
-        "scenario": result.scenario.name,
-        "seed": 0,
-        "follower": result.follower,
-        "backend": "replay",
-        "period_s": result.scenario.control.period_s,
-        "scenario_parameters": result.scenario.to_dict(),
-        "complete": True,
-        "replayed_bag": str(bag),
-        "wrench_topic": result.wrench_topic,
-        "joystick_topic": result.joystick_topic,
-    }
-    replace_atomically(folder.path("log.parquet"), lambda t: save_log(result.frame, t, metadata))
-    summary = {k: v for k, v in metadata.items() if k != "scenario_parameters"}
-    summary |= {"ticks": result.ticks, "x_error_m": result.x_error_m}
-    write_text_atomically(folder.path("summary.json"), json.dumps(summary, indent=2) + "\n")
+    write_replay(result, bag, folder)
     done = folder.commit()
     print(f"replayed {result.ticks} ticks of {result.wrench_topic} through the controller")
     print(

@@ -17,6 +17,7 @@ another robot's bag needs ``--scenario`` and is replayed with the joystick relea
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +25,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from cocarry.analysis.atomic_write import replace_atomically, write_text_atomically
 from cocarry.analysis.log_parts import rows_to_frame
+from cocarry.analysis.run_folder import RunFolder
+from cocarry.analysis.run_log import save_log
 from cocarry.devices.joystick_state import DISCONNECTED, RELEASED, Button, JoystickState
 from cocarry.devices.joystick_text import joystick_text
 from cocarry.errors import CocarryError
@@ -169,3 +173,24 @@ def _x_error(reader: RosbagReader, frame: pd.DataFrame, start: int) -> float | N
     if len(common) == 0:
         return None
     return float(np.abs(replayed[a] - recorded[b, :3]).max())
+
+
+def write_replay(result: ReplayResult, bag: Path, folder: RunFolder) -> None:
+    """``log.parquet`` (what the controller commanded) and ``summary.json`` into ``folder``
+    (each written atomically; the caller commits the folder)."""
+    metadata = {
+        "scenario": result.scenario.name,
+        "seed": 0,
+        "follower": result.follower,
+        "backend": "replay",
+        "period_s": result.scenario.control.period_s,
+        "scenario_parameters": result.scenario.to_dict(),
+        "complete": True,
+        "replayed_bag": str(bag),
+        "wrench_topic": result.wrench_topic,
+        "joystick_topic": result.joystick_topic,
+    }
+    replace_atomically(folder.path("log.parquet"), lambda t: save_log(result.frame, t, metadata))
+    summary = {k: v for k, v in metadata.items() if k != "scenario_parameters"}
+    summary |= {"ticks": result.ticks, "x_error_m": result.x_error_m}
+    write_text_atomically(folder.path("summary.json"), json.dumps(summary, indent=2) + "\n")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -21,6 +22,7 @@ from cocarry.analysis.log_stream import LogStream
 from cocarry.analysis.metrics import summarize
 from cocarry.analysis.run_folder import RunFolder, default_run_folder
 from cocarry.analysis.run_log import RunRecorder, save_log
+from cocarry.errors import OutputError
 from cocarry.scenario.loader import load_scenario, scenario_path
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.backends import Simulator, make_simulator
@@ -172,9 +174,11 @@ def run_scenario(
         log = _save_partial(folder, stream, metadata, {"interrupted_at_s": time_s})
         raise RunInterrupted(time_s, log, folder.target if folder.staged else None) from None
     except Exception as exc:
-        # A failure inside the simulation: its log up to then is kept, then the error goes on.
+        # A failure inside the simulation: its log up to then is kept, then the error goes on
+        # (if the disk is what failed, saving fails too: the first error is the one to see).
         time_s = float(getattr(sim, "time_s", 0.0))
-        _save_partial(folder, stream, metadata, {"failed_at_s": time_s, "error": str(exc)})
+        with contextlib.suppress(OutputError):
+            _save_partial(folder, stream, metadata, {"failed_at_s": time_s, "error": str(exc)})
         raise
     result = RunResult(scenario, _summarize(sim, scenario, backend), sim.frame(), None)
     if stream is not None:

@@ -8,10 +8,10 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cocarry.analysis.atomic_write import replace_atomically
-from cocarry.analysis.log_parts import LOG_NAME, PARTS, write_part
+from cocarry.analysis.atomic_write import describe_os_error, replace_atomically
+from cocarry.analysis.log_parts import LOG_NAME, PARTS, part_path, write_part
 from cocarry.analysis.run_log import RunRecorder, save_log
-from cocarry.errors import InvalidParameter
+from cocarry.errors import InvalidParameter, OutputError
 
 
 class LogStream:
@@ -62,7 +62,10 @@ class LogStream:
         if rows == self.written:
             return
         frame = self.recorder.frame(self.written, rows)
-        write_part(self.folder, self.parts, frame, {**self.metadata, "complete": False})
+        try:
+            write_part(self.folder, self.parts, frame, {**self.metadata, "complete": False})
+        except OSError as exc:  # a full disk, a folder removed under the run: one clear line
+            raise OutputError(describe_os_error(part_path(self.folder, self.parts), exc)) from None
         self.parts += 1
         self.written = rows
 

@@ -69,6 +69,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         figures=not args.no_figures,
         progress=_progress(f"{args.scenario}", args.quiet),
         force=args.force,
+        create_parents=False,  # --out's parent must exist: a typo is an error, not a new tree
     )
     s = result.summary
     print(f"{result.scenario.name} (seed {s['seed']}, {s['follower']}, {args.backend})")

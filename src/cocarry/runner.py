@@ -129,6 +129,7 @@ def run_scenario(
     figures: bool = True,
     progress: Callable[[float], Any] | None = None,
     force: bool = False,
+    create_parents: bool = True,
 ) -> RunResult:
     """Run a scenario and write ``log.parquet``, ``summary.json``, ``scenario.toml`` and
     ``figures/`` into ``out``.
@@ -149,6 +150,8 @@ def run_scenario(
         progress: Called with the fraction done now and then.
         force: Replace the run already in ``out`` (the earlier one stays until the new one is
             saved).
+        create_parents: Create ``out``'s missing parent folders (``cocarry run --out`` does not:
+            a mistyped parent is an error there).
 
     Raises:
         OutputError: The folder cannot hold the run.
@@ -162,7 +165,7 @@ def run_scenario(
         target = default_run_folder(scenario.name, sim.follower, backend, sim.seed)
         folder = RunFolder(target, create_parents=True, required_bytes=estimated_bytes(scenario))
     else:
-        folder = RunFolder(out, force=force, required_bytes=estimated_bytes(scenario))
+        folder = RunFolder(out, force, create_parents, required_bytes=estimated_bytes(scenario))
     metadata = log_metadata(scenario, sim, backend)
     copy_atomically(source, folder.path("scenario.toml"))
     recorder: RunRecorder | None = getattr(sim, "recorder", None)

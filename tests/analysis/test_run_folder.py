@@ -178,3 +178,16 @@ def test_plot_without_argument_plots_the_latest_run(tmp_path, capsys, monkeypatc
     captured = capsys.readouterr()
     assert f"the latest run: {folder}/" in captured.err
     assert (folder / "figures" / "trajectory.png").exists()
+
+
+def test_compare_run_twice_replaces_its_own_folders(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "compare"
+    argv = ["compare", "turn_in_place", "--out", str(out), "--no-figures", "-q"]
+    assert main(argv) == 0
+    assert main(argv) == 0  # its folders are its own: replaced, not refused
+    assert sorted(p.name for p in out.iterdir()) == [
+        "compare.json",
+        "oracle",
+        "passive",
+        "proactive",
+    ]

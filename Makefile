@@ -34,9 +34,11 @@ bench: setup
 bench-quick: setup
 	$(UV) run --frozen python benchmarks/run_all.py --quick
 
-# The README's images, regenerated from a fresh run (docs/images/).
+# The README's images, regenerated from a fresh run (docs/images/); MUJOCO=1 also renders the
+# MuJoCo poster (needs MUJOCO_GL=egl, a few minutes).
+MUJOCO ?=
 figures: setup
-	$(UV) run --frozen python tools/make_figures.py
+	$(UV) run --frozen python tools/make_figures.py $(if $(MUJOCO),--mujoco)
 
 compare: setup
 	$(UV) run --frozen cocarry compare

@@ -2,8 +2,9 @@
 
 - ``docs/images/two_doors_trajectory.png``: the two-door scenario on the dyad simulator, seed
   of the scenario, the trajectory figure of ``cocarry run`` (a few seconds);
-- ``docs/images/mujoco_poster.png``: with ``--mujoco``, the same scenario on the MuJoCo
-  humanoid, rendered offscreen (needs ``MUJOCO_GL=egl`` and a few minutes).
+- ``docs/images/mujoco_poster.png``: with ``--mujoco`` (``make figures MUJOCO=1``), the same
+  scenario on the MuJoCo humanoid, rendered offscreen (needs ``MUJOCO_GL=egl`` and a few
+  minutes).
 
 The runs go to a temporary folder; only the images are copied, each under a temporary name and
 renamed, so an interrupted regeneration leaves the previous images whole.
@@ -42,7 +43,17 @@ def main(argv: list[str] | None = None) -> int:
             from cocarry.simulation.mujoco import MujocoSimulator
             from cocarry.simulation.mujoco.run_renderer import render_run
 
-            rendered = render_run(MujocoSimulator(load_scenario("two_doors")), scratch)
+            # The frame at 45 % of the run, 800 x 450, as docs/mujoco.md states; 2 frames per
+            # simulated second are enough to pick it (software rendering is slow), no video.
+            rendered = render_run(
+                MujocoSimulator(load_scenario("two_doors")),
+                scratch,
+                fps=2.0,
+                width=800,
+                height=450,
+                poster_fraction=0.45,
+                video=False,
+            )
             target = copy_atomically(rendered.poster_path, IMAGES / "mujoco_poster.png")
             print(f"{target} (two_doors, MuJoCo humanoid)")
     return 0

@@ -6,6 +6,7 @@ import argparse
 import json
 import logging
 import sys
+import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -84,6 +85,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         figures=not args.no_figures,
         progress=_progress(f"{args.scenario}", args.quiet),
         leader=args.leader,
+        force=args.force,
+        create_parents=False,  # --out's parent must exist: a typo is an error, not a new tree
     )
     s = result.summary
     print(f"{result.scenario.name} (seed {s['seed']}, {s['follower']}, {args.backend})")
@@ -108,6 +111,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
             out=base / follower,
             figures=not args.no_figures,
             progress=_progress(f"{follower:>9}", args.quiet),
+            force=True,  # compare's own folders: each compare replaces the previous one
         )
         summaries[follower] = result.summary
     print(f"{args.scenario}, seed {summaries['proactive']['seed']}, backend {args.backend}")
@@ -201,15 +205,39 @@ def _evaluate_population(args: argparse.Namespace) -> int:
     return 0
 
 
+def _log_argument(path: Path | None) -> Path:
+    """The log a command reads: ``path`` (a log or a run folder), or the latest run's."""
+    from cocarry.analysis.log_parts import resolve_log
+    from cocarry.analysis.run_folder import RUNS_ROOT, latest_run
+
+    if path is None:
+        latest = latest_run(RUNS_ROOT)
+        if latest is None:
+            raise CocarryError(
+                f"no run under {RUNS_ROOT}/: `cocarry run` first, or name a log or run folder"
+            )
+        print(f"the latest run: {latest}/", file=sys.stderr)
+        path = latest
+    return resolve_log(path)
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
     from cocarry.analysis.figures import write_figures
     from cocarry.analysis.run_log import load_log
+    from cocarry.errors import LogFormatError
     from cocarry.scenario.scenario import Scenario
 
-    frame, metadata = load_log(args.log)
+    path = _log_argument(args.log)
+    frame, metadata = load_log(path)
+    if len(frame) < 2:
+        raise LogFormatError(f"{path}: {len(frame)} row(s): a figure needs at least 2")
     params = metadata.get("scenario_parameters")
-    scenario = Scenario.from_dict(params, source=str(args.log)) if params else Scenario()
-    out = args.out if args.out is not None else Path(args.log).parent / "figures"
+    if params is None:
+        scenario = Scenario()
+        print(f"{path}: no scenario in its metadata: the default world is drawn", file=sys.stderr)
+    else:
+        scenario = Scenario.from_dict(params, source=f"{path} (metadata scenario_parameters)")
+    out = args.out if args.out is not None else path.parent / "figures"
     paths = write_figures(
         frame,
         out,
@@ -219,6 +247,48 @@ def cmd_plot(args: argparse.Namespace) -> int:
     )
     for p in paths:
         print(p)
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from cocarry.analysis.run_log import load_log
+    from cocarry.interop.rosbag_writer import write_rosbag
+
+    path = _log_argument(args.run)
+    frame, metadata = load_log(path)
+    out = args.out if args.out is not None else path.parent / "rosbag2"
+    counts = write_rosbag(frame, metadata, out)
+    print(f"{out}/: ROS 2 bag (MCAP), {sum(counts.values())} messages on {len(counts)} topics")
+    for topic, n in counts.items():
+        print(f"  {topic:<28} {n}")
+    return 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    from cocarry.analysis.run_folder import RUNS_ROOT, RunFolder, unique_folder
+    from cocarry.interop.bag_replay import replay_bag, write_replay
+    from cocarry.scenario.loader import load_scenario
+
+    scenario = load_scenario(args.scenario) if args.scenario is not None else None
+    bag = Path(args.bag)
+    if args.out is not None:
+        RunFolder.check(args.out, force=args.force)  # before the replay: a clear error now
+    result = replay_bag(bag, args.topic, scenario, args.follower, args.joystick_topic)
+    if args.out is None:
+        name = f"replay-{result.scenario.name}-{result.follower}"
+        folder = RunFolder(unique_folder(RUNS_ROOT, name), create_parents=True)
+    else:
+        folder = RunFolder(args.out, force=args.force)
+    write_replay(result, bag, folder)
+    done = folder.commit()
+    print(f"replayed {result.ticks} ticks of {result.wrench_topic} through the controller")
+    print(
+        f"  ({result.scenario.name}, {result.follower} follower, joystick: "
+        f"{result.joystick_topic or 'released'})"
+    )
+    if result.x_error_m is not None:
+        print(f"  max |X - X recorded in the bag| = {result.x_error_m:.3g} m")
+    print(f"outputs in {done}/ (log.parquet: what the controller commanded, summary.json)")
     return 0
 
 
@@ -243,7 +313,16 @@ def build_parser() -> argparse.ArgumentParser:
         description="A humanoid robot carrying a table with a person, proactively.",
     )
     parser.add_argument("--version", action="version", version=f"cocarry {__version__}")
-    parser.add_argument("-v", "--verbose", action="store_true", help="log events (INFO)")
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        action="count",
+        default=0,
+        help="show events as they happen (-v), and details (-vv); default: warnings only",
+    )
+    parser.add_argument(
+        "-q", "--quiet", dest="log_quiet", action="store_true", help="errors only, no progress"
+    )
     parser.add_argument(
         "--debug", action="store_true", help="show the Python traceback of an error"
     )
@@ -258,16 +337,39 @@ def build_parser() -> argparse.ArgumentParser:
             "see `cocarry scenarios`",
         )
         p.add_argument(
-            "--seed", type=_count(0), default=None, help="seed >= 0 (default: the scenario's)"
+            "--seed",
+            type=_count(0),
+            default=None,
+            help="seed >= 0 (default: the scenario's, 0 if shipped)",
         )
-        p.add_argument("--backend", default="dyad", choices=["dyad", "mujoco"], help="simulator")
-        p.add_argument("--out", type=Path, default=None, help="output folder")
+        p.add_argument(
+            "--backend",
+            default="dyad",
+            choices=["dyad", "mujoco"],
+            help="simulator (default: %(default)s)",
+        )
+        p.add_argument(
+            "--out",
+            type=Path,
+            default=None,
+            help="output folder (default: a new runs/<scenario>-<follower>-<backend>-seed<n>)",
+        )
         p.add_argument("--no-figures", action="store_true", help="skip the figures")
         p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
     p_run = sub.add_parser("run", help="run a scenario and write its log, summary and figures")
     common(p_run)
-    p_run.add_argument("--follower", choices=FOLLOWERS, default=None, help="follower planner")
+    p_run.add_argument(
+        "--follower",
+        choices=FOLLOWERS,
+        default=None,
+        help="follower planner (default: the scenario's, proactive in the shipped ones)",
+    )
+    p_run.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the run already in --out (kept until the new one is saved)",
+    )
     p_run.add_argument(
         "--leader",
         choices=["scenario", "planner"],
@@ -308,11 +410,76 @@ def build_parser() -> argparse.ArgumentParser:
     )
     pop.add_argument("--resume", action="store_true", help="continue an interrupted evaluation")
     p_eval.set_defaults(func=cmd_evaluate, seed=0)
+    for action in p_eval._actions:
+        if action.dest == "seed":
+            action.help = "seed of the partner draw and of the runs (default: 0)"
 
     p_plot = sub.add_parser("plot", help="draw the figures of a saved log")
-    p_plot.add_argument("log", type=Path, help="a log.parquet written by `cocarry run`")
-    p_plot.add_argument("--out", type=Path, default=None, help="figure folder")
+    p_plot.add_argument(
+        "log",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="a run folder or its log.parquet (default: the latest run under runs/)",
+    )
+    p_plot.add_argument(
+        "--out", type=Path, default=None, help="figure folder (default: the run's figures/)"
+    )
     p_plot.set_defaults(func=cmd_plot)
+
+    p_export = sub.add_parser("export", help="write a run in another format (a ROS 2 bag)")
+    p_export.add_argument(
+        "run",
+        type=Path,
+        nargs="?",
+        default=None,
+        help="a run folder or its log.parquet (default: the latest run under runs/)",
+    )
+    p_export.add_argument(
+        "--format",
+        choices=["rosbag2"],
+        default="rosbag2",
+        help="rosbag2: a ROS 2 bag, MCAP storage, standard messages (default: %(default)s)",
+    )
+    p_export.add_argument(
+        "--out", type=Path, default=None, help="the bag's folder (default: RUN/rosbag2)"
+    )
+    p_export.set_defaults(func=cmd_export)
+
+    from cocarry.interop.bag_topics import DEFAULT_WRENCH_TOPIC
+
+    p_replay = sub.add_parser(
+        "replay", help="feed a bag's recorded wrench stream through the controller, offline"
+    )
+    p_replay.add_argument("bag", type=Path, help="a ROS 2 bag folder (MCAP or SQLite)")
+    p_replay.add_argument(
+        "--topic",
+        default=DEFAULT_WRENCH_TOPIC,
+        help="the geometry_msgs/WrenchStamped topic: the force the hands apply on the object, "
+        "world frame (default: %(default)s)",
+    )
+    p_replay.add_argument(
+        "--scenario",
+        default=None,
+        help="the controller's parameters: shipped scenario or TOML (default: the bag's own)",
+    )
+    p_replay.add_argument(
+        "--follower", choices=FOLLOWERS, default=None, help="(default: the bag's or scenario's)"
+    )
+    p_replay.add_argument(
+        "--joystick-topic",
+        default=None,
+        help="sensor_msgs/Joy topic of the leader (default: /cocarry/joystick if the bag has "
+        "it, else released)",
+    )
+    p_replay.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output folder (default: a new runs/replay-<bag>-bag-offline-seed0)",
+    )
+    p_replay.add_argument("--force", action="store_true", help="replace the run in --out")
+    p_replay.set_defaults(func=cmd_replay)
 
     from cocarry.web.serve import add_serve_arguments, serve_command
 
@@ -328,16 +495,36 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    """SIGTERM stops a command as Ctrl-C does, so its results so far are saved.
+
+    A second SIGTERM while they are being saved is ignored (SIGKILL still stops the process;
+    the log streamed so far stays readable then too).
+    """
+    import signal
+
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    import signal
+
+    from cocarry.log_tally import configure_logging, reset_logging
+
     parser = build_parser()
     args = parser.parse_args(argv)
-    logging.basicConfig(
-        level=logging.INFO if args.verbose else logging.WARNING,
-        format="%(levelname)s %(name)s: %(message)s",
-    )
+    if args.log_quiet or not hasattr(args, "quiet"):
+        args.quiet = args.log_quiet
+    verbosity = -1 if args.log_quiet else args.verbose
+    tally, shown = configure_logging(verbosity)
     if args.command is None:
         parser.print_help()
         return 2
+    previous = signal.getsignal(signal.SIGTERM)
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    if in_main_thread:
+        signal.signal(signal.SIGTERM, _terminate)
     try:
         return int(args.func(args))
     except CocarryError as exc:
@@ -345,8 +532,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"cocarry: error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("cocarry: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        print(f"cocarry: {exc or 'interrupted'}", file=sys.stderr)
+        log_path = getattr(exc, "log", None)
+        kept = getattr(exc, "kept", None)
+        if kept is not None:
+            print(f"cocarry: the earlier run in {kept}/ is kept as it was", file=sys.stderr)
+        if log_path is not None:
+            print(f"cocarry: the log up to then is in {log_path}", file=sys.stderr)
         return 130
     except OSError as exc:
         if args.debug:
@@ -363,6 +556,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 1
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGTERM, previous)
+        line = tally.summary(shown)
+        if line is not None and not args.quiet:
+            print(line, file=sys.stderr)
+        reset_logging()
 
 
 if __name__ == "__main__":

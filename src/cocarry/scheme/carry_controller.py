@@ -96,6 +96,7 @@ class CarryController:
         self._fault = False
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
+        self.joystick: JoystickState = RELEASED  # the last input given (logged, replayed)
         self.law.reset(pose)
         self.safety = safety
         if safety is not None:
@@ -166,6 +167,7 @@ class CarryController:
         if self.safety is not None:
             return self._step_supervised(self.safety, time_s, force_measured, joystick, legs)
         force = self._guard(force_measured, time_s)
+        self.joystick = joystick
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
                 estimating = time_s < self.params.mass_estimation_s - 1e-9

@@ -113,12 +113,23 @@ def clear_of_walls(poses: Array, f: Footprint, walls: tuple[Wall, ...], clearanc
     return True
 
 
-def goal_around(pose: Array, f: Footprint, margin: float) -> GoalRegion:
-    """The final table's axis-aligned extent, grown by ``margin`` [m]."""
+def goal_around(
+    pose: Array, f: Footprint, margin: float, walls: tuple[Wall, ...] = ()
+) -> GoalRegion:
+    """The final table's axis-aligned extent, grown by ``margin`` [m], less where a wall
+    would cross it (a scenario's goal must be clear of every wall)."""
     table, half, _, _ = _bodies(pose, f)
     c, s = abs(math.cos(pose[2])), abs(math.sin(pose[2]))
-    extent = np.array([c * half[0] + s * half[1], s * half[0] + c * half[1]]) + margin
-    lo, hi = table - extent, table + extent
+    core = np.array([c * half[0] + s * half[1], s * half[0] + c * half[1]])
+    world = WorldMap(walls, (), GoalRegion())
+    grow = margin
+    # The margin shrinks in 2 cm steps until no wall crosses the region (the table's own
+    # extent, grow = 0, is clear of the walls by the room's clearance).
+    while grow > 0.0 and world.rectangle_hits(
+        (float(table[0]), float(table[1])), (float(core[0] + grow), float(core[1] + grow)), 0.0
+    ):
+        grow = max(grow - 0.02, 0.0)
+    lo, hi = table - core - grow, table + core + grow
     return GoalRegion(min_corner=_point(lo), max_corner=_point(hi))
 
 
@@ -154,7 +165,7 @@ def corridor_room(poses: Array, f: Footprint, ranges: RoomRanges, rng: np.random
         "corridor",
         walls,
         (),
-        goal_around(poses[-1], f, ranges.goal_margin_m),
+        goal_around(poses[-1], f, ranges.goal_margin_m, walls),
         {"room.corridor_width_m": y_hi - y_lo - WALL_THICKNESS_M},
     )
 
@@ -241,7 +252,7 @@ def two_door_room(
         "two_doors",
         walls,
         doors,
-        goal_around(poses[-1], f, ranges.goal_margin_m),
+        goal_around(poses[-1], f, ranges.goal_margin_m, walls),
         {
             "room.door1_width_m": w1,
             "room.door2_width_m": w2,

@@ -20,8 +20,8 @@ import logging
 import numpy as np
 
 from cocarry.scenario import load_scenario
+from cocarry.scene.intention_segment import IntentionSegment
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
-from cocarry.simulation.human.intention_segment import IntentionSegment
 
 
 def turning_scenario(offset_m: float, frontal: float, rate: float = 0.3):

@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from cocarry.scenario import load_scenario
-from cocarry.simulation.world import GoalRegion, WorldMap
+from cocarry.world import GoalRegion, WorldMap
 
 
 def _sweep_collides(world, scenario, poses):

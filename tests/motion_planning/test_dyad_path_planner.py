@@ -17,8 +17,8 @@ from cocarry.motion_planning import (
 )
 from cocarry.scenario import load_scenario
 from cocarry.scenario.builders import build_path_leader
-from cocarry.simulation.world.wall import Wall
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.world.wall import Wall
+from cocarry.world.world_map import WorldMap
 
 # The robot's position when the partner has brought the dyad through door 1 (t = 20 s).
 THROUGH_DOOR_1 = (3.37, 0.0, 0.0)

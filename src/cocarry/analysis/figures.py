@@ -17,9 +17,9 @@ from cocarry.analysis.atomic_write import replace_folder_atomically
 from cocarry.analysis.landed_footsteps import landed_footsteps
 from cocarry.errors import LogFormatError
 from cocarry.planning.primitive import Primitive
-from cocarry.simulation.world.collision import rectangle_corners
-from cocarry.simulation.world.door import Door
-from cocarry.simulation.world.wall import Wall
+from cocarry.world.collision import rectangle_corners
+from cocarry.world.door import Door
+from cocarry.world.wall import Wall
 
 _COLORS = {
     "stop": "#7f7f7f",

@@ -36,8 +36,8 @@ from cocarry.evaluation.room_drawer import (
 )
 from cocarry.scenario.loader import check_consistency
 from cocarry.scenario.scenario import Scenario
-from cocarry.simulation.dyad.table_body import TableParameters
-from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.scene.human_parameters import HumanParameters
+from cocarry.scene.table_parameters import TableParameters
 
 #: The spawn key of each split's stream.
 SPLIT_KEY = {"train": 0, "test": 1}

@@ -9,7 +9,7 @@ import numpy as np
 
 from cocarry.evaluation.population import IntentionRanges, Range
 from cocarry.evaluation.segment_label import SegmentLabel, dominant_primitive
-from cocarry.simulation.human.intention_segment import IntentionSegment
+from cocarry.scene.intention_segment import IntentionSegment
 
 #: Every kind of move, in the order of :class:`~cocarry.evaluation.population.MoveWeights`.
 MOVE_KINDS = (

@@ -16,12 +16,12 @@ from numpy.typing import NDArray
 
 from cocarry.evaluation.intention_drawer import DECIMALS, ScriptBuilder, uniform
 from cocarry.evaluation.population import IntentionRanges, RoomRanges
-from cocarry.simulation.human.intention_script import IntentionScript
-from cocarry.simulation.human.intention_segment import IntentionSegment
-from cocarry.simulation.world.door import Door
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.wall import Wall
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.scene.intention_script import IntentionScript
+from cocarry.scene.intention_segment import IntentionSegment
+from cocarry.world.door import Door
+from cocarry.world.goal_region import GoalRegion
+from cocarry.world.wall import Wall
+from cocarry.world.world_map import WorldMap
 
 Array = NDArray[np.float64]
 ROOM_KINDS = ("open", "corridor", "two_doors")

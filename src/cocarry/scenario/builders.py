@@ -32,11 +32,11 @@ from cocarry.planning.proactive_follower import ProactiveFollower
 from cocarry.planning.sequence_planner import SequencePlanner
 from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scenario.scenario import FOLLOWERS, Scenario
+from cocarry.scene.intention_script import IntentionScript
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_arbiter import RoleArbiter
 from cocarry.scheme.role_manager import RoleManager
-from cocarry.simulation.human.intention_script import IntentionScript
 
 LEADERS = ("scenario", "planner")
 

@@ -21,8 +21,8 @@ from cocarry.scenario.physical_limits import (
 )
 from cocarry.scenario.reachability import goal_reachable
 from cocarry.scenario.scenario import Scenario
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.world.goal_region import GoalRegion
+from cocarry.world.world_map import WorldMap
 
 DEFAULT_SCENARIO = "two_doors"
 

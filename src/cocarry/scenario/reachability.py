@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from cocarry.simulation.world.world_map import WorldMap
+from cocarry.world.world_map import WorldMap
 
 #: Grid step of the fill [m].
 GRID_M = 0.1

@@ -19,17 +19,17 @@ from cocarry.planning.rotation_centre_estimator import RotationCentreParameters
 from cocarry.planning.sequence_planner import SequenceStep
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.scenario.fault import Fault
+from cocarry.scene.human_parameters import HumanParameters
+from cocarry.scene.intention_segment import IntentionSegment
+from cocarry.scene.robot_parameters import RobotParameters
+from cocarry.scene.table_parameters import TableParameters
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.scheme.role_arbiter import RoleArbiterParameters
-from cocarry.simulation.dyad.robot_parameters import RobotParameters
-from cocarry.simulation.dyad.table_body import TableParameters
-from cocarry.simulation.human.human_parameters import HumanParameters
-from cocarry.simulation.human.intention_segment import IntentionSegment
-from cocarry.simulation.world.door import Door
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.wall import Wall
 from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 from cocarry.walking.walking_parameters import WalkingParameters
+from cocarry.world.door import Door
+from cocarry.world.goal_region import GoalRegion
+from cocarry.world.wall import Wall
 
 FOLLOWERS = ("proactive", "passive", "oracle")
 

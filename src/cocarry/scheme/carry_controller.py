@@ -164,10 +164,10 @@ class CarryController:
             legs: The robot's body and walking health, for the supervisor's reach limit and
                 safe stop (None: a host without legs).
         """
+        self.joystick = joystick
         if self.safety is not None:
             return self._step_supervised(self.safety, time_s, force_measured, joystick, legs)
         force = self._guard(force_measured, time_s)
-        self.joystick = joystick
         if not self.running:
             if time_s < self.params.startup_s - 1e-9:
                 estimating = time_s < self.params.mass_estimation_s - 1e-9

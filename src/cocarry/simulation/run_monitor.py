@@ -23,11 +23,11 @@ from cocarry.scenario.scenario import Scenario
 from cocarry.scheme.carry_controller import CarryController, ControllerOutput
 from cocarry.scheme.role import Role
 from cocarry.simulation.human.partner_model import PartnerModel
-from cocarry.simulation.world.clearance_guard import ClearanceGuard
-from cocarry.simulation.world.collision import Point
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.world_map import WorldMap
 from cocarry.walking.walking_state import WalkingState
+from cocarry.world.clearance_guard import ClearanceGuard
+from cocarry.world.collision import Point
+from cocarry.world.goal_region import GoalRegion
+from cocarry.world.world_map import WorldMap
 
 Vector = NDArray[np.float64]
 #: Four numbers (x, y, z, yaw or fx, fy, fz, tau_z) of a host: an array or a list of floats.

@@ -12,10 +12,10 @@ import pytest
 from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
 from cocarry.planning.primitive import Primitive
 from cocarry.scenario import load_scenario
+from cocarry.scene.intention_segment import IntentionSegment
 from cocarry.scheme.role import Role
 from cocarry.simulation.backends import make_simulator
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
-from cocarry.simulation.human.intention_segment import IntentionSegment
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.mujoco.humanoid_model import warning_counts
 from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator

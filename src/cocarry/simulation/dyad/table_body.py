@@ -8,13 +8,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from cocarry.control.axes import STANDARD_GRAVITY
-from cocarry.parameters import Parameters, param
+from cocarry.scene.table_parameters import TableParameters
 
 Vector = NDArray[np.float64]
 #: Four numbers (x, y, z, yaw): a list inside the dyad host, an array from elsewhere.
@@ -23,21 +22,6 @@ Values = Vector | Sequence[float]
 
 def _floats(values: Values) -> Sequence[float]:
     return values.tolist() if isinstance(values, np.ndarray) else values
-
-
-@dataclass(frozen=True)
-class TableParameters(Parameters):
-    """Size and mass of the table; the yaw inertia is that of a uniform plate of that size."""
-
-    length_m: float = param(1.2, "m", "distance between the two partners' grasps", gt=0.2, le=5.0)
-    width_m: float = param(0.6, "m", "width across the partners' axis", gt=0.1, le=3.0)
-    mass_kg: float = param(10.0, "kg", "mass", gt=0.1, le=200.0)
-    height_m: float = param(0.75, "m", "height at which it is carried", gt=0.2, le=2.0)
-
-    @property
-    def yaw_inertia_center(self) -> float:
-        """Inertia about the vertical axis through the centre [kg.m^2]."""
-        return self.mass_kg * (self.length_m**2 + self.width_m**2) / 12.0
 
 
 class TableBody:

@@ -1,9 +1,9 @@
 """Simulated human partners: swappable models behind PartnerModel."""
 
-from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.scene.human_parameters import HumanParameters
+from cocarry.scene.intention_script import IntentionScript
+from cocarry.scene.intention_segment import IntentionSegment
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
-from cocarry.simulation.human.intention_script import IntentionScript
-from cocarry.simulation.human.intention_segment import IntentionSegment
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.human.partner_population import PartnerPopulation
 

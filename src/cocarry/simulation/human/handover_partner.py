@@ -24,8 +24,8 @@ from cocarry.errors import InvalidParameter
 from cocarry.parameters import Parameters, param
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.primitive import Primitive
+from cocarry.scene.human_parameters import HumanParameters
 from cocarry.scheme.role import Role
-from cocarry.simulation.human.human_parameters import HumanParameters
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState
 

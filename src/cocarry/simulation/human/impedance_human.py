@@ -11,8 +11,8 @@ from numpy.typing import NDArray
 from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.primitive import Primitive
+from cocarry.scene.human_parameters import HumanParameters
 from cocarry.scheme.role import Role
-from cocarry.simulation.human.human_parameters import HumanParameters
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.noise_block import NoiseBlock
 

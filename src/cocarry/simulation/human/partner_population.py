@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cocarry.parameters import Parameters, param
-from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.scene.human_parameters import HumanParameters
 
 
 @dataclass(frozen=True)

@@ -7,9 +7,9 @@ from collections.abc import Callable, Sequence
 
 import mujoco
 
-from cocarry.simulation.human.human_parameters import HumanParameters
+from cocarry.scene.human_parameters import HumanParameters
 from cocarry.simulation.mujoco.partner_figure import FIGURE_ROOT, PartnerFigure
-from cocarry.simulation.world.wall import Wall
+from cocarry.world.wall import Wall
 
 WALL_HEIGHT_M = 1.0
 WALL_RGBA = (0.75, 0.72, 0.65, 0.55)

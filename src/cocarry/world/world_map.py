@@ -8,10 +8,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from cocarry.simulation.world.collision import BoxSet, Point
-from cocarry.simulation.world.door import Door
-from cocarry.simulation.world.goal_region import GoalRegion
-from cocarry.simulation.world.wall import Wall
+from cocarry.world.collision import BoxSet, Point
+from cocarry.world.door import Door
+from cocarry.world.goal_region import GoalRegion
+from cocarry.world.wall import Wall
 
 Array = NDArray[np.float64]
 

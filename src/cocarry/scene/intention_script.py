@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.primitive import Primitive
-from cocarry.simulation.human.intention_segment import IntentionSegment
+from cocarry.scene.intention_segment import IntentionSegment
 
 Vector = NDArray[np.float64]
 _PRIMITIVES = tuple(Primitive)

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from cocarry.errors import InvalidParameter
-from cocarry.simulation.world import BoxSet
-from cocarry.simulation.world.clearance_guard import ClearanceGuard
+from cocarry.world import BoxSet
+from cocarry.world.clearance_guard import ClearanceGuard
 
 WALLS = BoxSet(
     np.array([[0.0, 0.0], [2.0, 1.0], [-1.5, 2.0]]),

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from cocarry.errors import InvalidParameter
-from cocarry.simulation.world.collision import BoxSet
+from cocarry.world.collision import BoxSet
 
 
 class ClearanceGuard:

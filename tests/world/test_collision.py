@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from cocarry.simulation.world import BoxSet, Door, GoalRegion, Wall, WorldMap
+from cocarry.world import BoxSet, Door, GoalRegion, Wall, WorldMap
 
 WALLS = [((0.0, 0.0), (1.0, 0.05), 0.3), ((2.0, 1.0), (0.05, 1.5), 0.0)]
 

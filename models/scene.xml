@@ -13,6 +13,7 @@
     <material name="grid" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.1" />
     <material name="wood" rgba="0.62 0.45 0.28 1" />
     <material name="skin" rgba="0.85 0.65 0.5 1" />
+    <material name="stand" rgba="0.35 0.35 0.38 1" />
   </asset>
   <worldbody>
     <light pos="0 0 4" dir="0 0 -1" directional="true" />
@@ -25,17 +26,36 @@
       <site name="table_robot_end" pos="-0.7 0 0" size="0.01" group="4" />
       <site name="table_partner_end" pos="0.7 0 0" size="0.01" group="4" />
     </body>
-    <body name="partner_hands" mocap="true" pos="1.81987 -6.6531e-06 0.880461">
-      <geom name="partner_hand_left" type="sphere" size="0.045" pos="0 -0.2 0" material="skin" contype="0" conaffinity="0" group="1" />
-      <geom name="partner_hand_right" type="sphere" size="0.045" pos="0 0.2 0" material="skin" contype="0" conaffinity="0" group="1" />
+    <body name="table_support" mocap="true" pos="1.79487 -6.6531e-06 0.865461">
+      <geom name="table_support_top" type="box" size="0.025 0.3 0.4" pos="0 0 -0.4" material="stand" contype="1" conaffinity="2" />
+    </body>
+    <body name="partner_hands" pos="0 0 0">
+      <joint name="partner_x" type="slide" axis="1 0 0" />
+      <joint name="partner_y" type="slide" axis="0 1 0" />
+      <joint name="partner_z" type="slide" axis="0 0 1" />
+      <joint name="partner_yaw" type="hinge" axis="0 0 1" />
+      <joint name="partner_pitch" type="hinge" axis="0 1 0" />
+      <joint name="partner_roll" type="hinge" axis="1 0 0" />
+      <inertial pos="0 0 0" mass="0.92" diaginertia="0.037 0.01 0.037" />
+      <geom name="partner_hand_left" type="sphere" size="0.045" pos="0 -0.2 0" material="skin" density="0" contype="0" conaffinity="0" group="1" />
+      <geom name="partner_hand_right" type="sphere" size="0.045" pos="0 0.2 0" material="skin" density="0" contype="0" conaffinity="0" group="1" />
     </body>
   </worldbody>
   <equality>
     <weld name="grasp_left" body1="wrist_left_ft_link" body2="table" active="false" solref="0.005 1" />
     <weld name="grasp_right" body1="wrist_right_ft_link" body2="table" active="false" solref="0.005 1" />
+    <weld name="partner_grasp" body1="partner_hands" body2="table" active="false" solref="0.002 1" />
   </equality>
+  <actuator>
+    <general name="partner_force_x" joint="partner_x" biastype="affine" forcerange="-150 150" />
+    <general name="partner_force_y" joint="partner_y" biastype="affine" forcerange="-150 150" />
+    <general name="partner_force_z" joint="partner_z" biastype="affine" forcerange="-230 230" />
+    <general name="partner_torque_yaw" joint="partner_yaw" biastype="affine" forcerange="-25 25" />
+    <position name="partner_torque_pitch" joint="partner_pitch" kp="8" kv="0.5" forcerange="-10 10" />
+    <position name="partner_torque_roll" joint="partner_roll" kp="50" kv="5" forcerange="-25 25" />
+  </actuator>
   <keyframe>
-    <key name="half_sitting" qpos="0 0 1.01927 1 0 0 0 0 0.006761 0 0 0.25847 0.173046 -0.0002 -0.525366 0 0 0.1 -0.25847 -0.173046 0.0002 -0.525366 0 0 0.1 0 0 -0.411354 0.859395 -0.448041 -0.001708 0 0 -0.411354 0.859395 -0.448041 -0.001708 1.11987 -6.6531e-06 0.880461 1 0 0 0" ctrl="0 0.006761 0 0 0.25847 0.173046 -0.0002 -0.525366 0 0 0.1 -0.25847 -0.173046 0.0002 -0.525366 0 0 0.1 0 0 -0.411354 0.859395 -0.448041 -0.001708 0 0 -0.411354 0.859395 -0.448041 -0.001708" mpos="1.81987 -6.6531e-06 0.880461" />
-    <key name="carry" qpos="-0.0381189 -0.00173788 0.982635 0.999028 0.00135664 0.0440406 0.00100774 -0.00243428 -0.0429321 -0.00728694 1.11626e-07 -0.267362 -5.3926e-33 -0.18569 -0.971013 0.258392 0.356603 -0.674477 0.273075 1.00148e-32 0.192492 -0.97555 -0.259445 -0.369923 -0.670776 -0.00197798 -0.000867114 -0.684376 1.04224 -0.445972 -0.00346962 -0.00197805 -0.000867551 -0.685259 1.04516 -0.448018 -0.00346916 1.11987 -6.6531e-06 0.880461 1 0 0 0" ctrl="-0.00243428 -0.0429321 -0.00728694 1.11626e-07 -0.267362 -5.3926e-33 -0.18569 -0.971013 0.258392 0.356603 -0.674477 0.273075 1.00148e-32 0.192492 -0.97555 -0.259445 -0.369923 -0.670776 -0.00197798 -0.000867114 -0.684376 1.04224 -0.445972 -0.00346962 -0.00197805 -0.000867551 -0.685259 1.04516 -0.448018 -0.00346916" mpos="1.81987 -6.6531e-06 0.880461" />
+    <key name="half_sitting" qpos="0 0 1.01927 1 0 0 0 0 0.006761 0 0 0.25847 0.173046 -0.0002 -0.525366 0 0 0.1 -0.25847 -0.173046 0.0002 -0.525366 0 0 0.1 0 0 -0.411354 0.859395 -0.448041 -0.001708 0 0 -0.411354 0.859395 -0.448041 -0.001708 1.11987 -6.6531e-06 0.880461 1 0 0 0 1.81987 -6.6531e-06 0.880461 0 0 0" ctrl="0 0.006761 0 0 0.25847 0.173046 -0.0002 -0.525366 0 0 0.1 -0.25847 -0.173046 0.0002 -0.525366 0 0 0.1 0 0 -0.411354 0.859395 -0.448041 -0.001708 0 0 -0.411354 0.859395 -0.448041 -0.001708 0 0 0 0 0 0" mpos="1.79487 -6.6531e-06 0.865461" />
+    <key name="carry" qpos="-0.0381189 -0.00173788 0.982635 0.999028 0.00135664 0.0440406 0.00100774 -0.00243428 -0.0429321 -0.00728694 1.11626e-07 -0.267362 -5.3926e-33 -0.18569 -0.971013 0.258392 0.356603 -0.674477 0.273075 1.00148e-32 0.192492 -0.97555 -0.259445 -0.369923 -0.670776 -0.00197798 -0.000867114 -0.684376 1.04224 -0.445972 -0.00346962 -0.00197805 -0.000867551 -0.685259 1.04516 -0.448018 -0.00346916 1.11987 -6.6531e-06 0.880461 1 0 0 0 1.81987 -6.6531e-06 0.880461 0 0 0" ctrl="-0.00243428 -0.0429321 -0.00728694 1.11626e-07 -0.267362 -5.3926e-33 -0.18569 -0.971013 0.258392 0.356603 -0.674477 0.273075 1.00148e-32 0.192492 -0.97555 -0.259445 -0.369923 -0.670776 -0.00197798 -0.000867114 -0.684376 1.04224 -0.445972 -0.00346962 -0.00197805 -0.000867551 -0.685259 1.04516 -0.448018 -0.00346916 0 0 0 0 0 0" mpos="1.79487 -6.6531e-06 0.865461" />
   </keyframe>
 </mujoco>

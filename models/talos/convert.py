@@ -14,6 +14,7 @@ What it does (see ``models/talos/README.md`` for the why):
 * turns every fused link frame into a site of the same name (soles, grippers, IMU, ...);
 * adds one position actuator per joint, force limited by the URDF effort limit, control
   limited by the joint range, and the rotor inertia of the SRDF as joint armature;
+* keeps the URDF velocity limit of each joint as a custom numeric ``velocity_limit:<joint>``;
 * visual meshes only (no mesh collision); a box per foot from ``talos_reduced_box.urdf``;
 * copies the visual meshes (Apache-2.0) next to the model;
 * writes ``models/scene.xml``: floor, light, the robot, a free table and the partner's hands,
@@ -53,6 +54,8 @@ SATURATION_ERROR_RAD = 0.05
 # Servo damping time constant: kv = kp * this.
 DAMPING_TIME_S = 0.02
 FOOT_FRICTION = (1.0, 0.005, 0.0001)
+# Name prefix of the custom numerics holding the URDF velocity limit of each joint [rad/s].
+VELOCITY_LIMIT_PREFIX = "velocity_limit:"
 
 
 def quat_from_rpy(rpy: np.ndarray) -> np.ndarray:
@@ -427,6 +430,20 @@ class Converter:
                     "ctrlrange": fmt(
                         (float(limit.get("lower", "0")), float(limit.get("upper", "0"))), 12
                     ),
+                },
+            )
+        # the URDF's joint velocity limits, which MJCF has no attribute for: the IK reads
+        # them (``velocity_limit:<joint>``) and keeps the joints' speed within them
+        custom = ET.SubElement(mujoco, "custom")
+        for joint in self.actuated:
+            limit = joint.find("limit")
+            assert limit is not None
+            ET.SubElement(
+                custom,
+                "numeric",
+                {
+                    "name": f"{VELOCITY_LIMIT_PREFIX}{joint.get('name', '')}",
+                    "data": fmt((float(limit.get("velocity", "0")),)),
                 },
             )
         sensor = ET.SubElement(mujoco, "sensor")

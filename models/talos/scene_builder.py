@@ -1,4 +1,4 @@
-"""Write ``models/scene.xml``: floor, light, TALOS, the table (free body) and the partner's hands.
+"""Write ``models/scene.xml``: floor, light, TALOS, the table, its stand and the partner's hands.
 
 Called by ``convert.py``. The ``carry`` keyframe (arms forward, hands at the table's robot end)
 is solved here with mink, from the SRDF half-sitting posture, so that the committed scene
@@ -22,6 +22,14 @@ TABLE_MASS_KG = 10.0
 # Carrying posture: hands' middle X in front of the pelvis, hands this far apart.
 HANDS_MIDDLE_WORLD_M = (0.42, 0.0, 0.88)
 HANDS_SEPARATION_M = 0.40
+# The stand the table's partner end rests on at start-up (removed once the partner holds it):
+# a box under the end, half-sizes [m]; its top is the table's bottom face.
+SUPPORT_HALF_M = (0.025, 0.30, 0.40)
+# One hand of a 75 kg adult: 0.61 % of the body mass (de Leva 1996, after Zatsiorsky).
+PARTNER_HAND_MASS_KG = 0.46
+# The two hands' inertia [kg m^2] about their middle (roll, pitch, yaw): the hands 0.4 m
+# apart (roll, yaw), each a 0.18 m segment turning about its wrist (pitch, m l^2 / 3).
+PARTNER_HANDS_INERTIA = (0.037, 0.01, 0.037)
 
 SCENE_TEMPLATE = """<mujoco model="cocarry_scene">
   <include file="talos/talos.xml"/>
@@ -39,6 +47,7 @@ SCENE_TEMPLATE = """<mujoco model="cocarry_scene">
     <material name="grid" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.1"/>
     <material name="wood" rgba="0.62 0.45 0.28 1"/>
     <material name="skin" rgba="0.85 0.65 0.5 1"/>
+    <material name="stand" rgba="0.35 0.35 0.38 1"/>
   </asset>
   <worldbody>
     <light pos="0 0 4" dir="0 0 -1" directional="true"/>
@@ -52,11 +61,22 @@ SCENE_TEMPLATE = """<mujoco model="cocarry_scene">
       <site name="table_robot_end" pos="{robot_end}" size="0.01" group="4"/>
       <site name="table_partner_end" pos="{partner_end}" size="0.01" group="4"/>
     </body>
-    <body name="partner_hands" mocap="true" pos="{partner_pos}">
+    <body name="table_support" mocap="true" pos="{support_pos}">
+      <geom name="table_support_top" type="box" size="{support_half}" pos="0 0 -{support_half_z}"
+        material="stand" contype="1" conaffinity="2"/>
+    </body>
+    <body name="partner_hands" pos="0 0 0">
+      <joint name="partner_x" type="slide" axis="1 0 0"/>
+      <joint name="partner_y" type="slide" axis="0 1 0"/>
+      <joint name="partner_z" type="slide" axis="0 0 1"/>
+      <joint name="partner_yaw" type="hinge" axis="0 0 1"/>
+      <joint name="partner_pitch" type="hinge" axis="0 1 0"/>
+      <joint name="partner_roll" type="hinge" axis="1 0 0"/>
+      <inertial pos="0 0 0" mass="{hands_mass}" diaginertia="{hands_inertia}"/>
       <geom name="partner_hand_left" type="sphere" size="0.045" pos="0 -0.2 0" material="skin"
-        contype="0" conaffinity="0" group="1"/>
+        density="0" contype="0" conaffinity="0" group="1"/>
       <geom name="partner_hand_right" type="sphere" size="0.045" pos="0 0.2 0" material="skin"
-        contype="0" conaffinity="0" group="1"/>
+        density="0" contype="0" conaffinity="0" group="1"/>
     </body>
   </worldbody>
   <equality>
@@ -64,7 +84,20 @@ SCENE_TEMPLATE = """<mujoco model="cocarry_scene">
       solref="0.005 1"/>
     <weld name="grasp_right" body1="wrist_right_ft_link" body2="table" active="false"
       solref="0.005 1"/>
+    <weld name="partner_grasp" body1="partner_hands" body2="table" active="false"
+      solref="0.002 1"/>
   </equality>
+  <actuator>
+    <general name="partner_force_x" joint="partner_x" biastype="affine" forcerange="-150 150"/>
+    <general name="partner_force_y" joint="partner_y" biastype="affine" forcerange="-150 150"/>
+    <general name="partner_force_z" joint="partner_z" biastype="affine" forcerange="-230 230"/>
+    <general name="partner_torque_yaw" joint="partner_yaw" biastype="affine"
+      forcerange="-25 25"/>
+    <position name="partner_torque_pitch" joint="partner_pitch" kp="8" kv="0.5"
+      forcerange="-10 10"/>
+    <position name="partner_torque_roll" joint="partner_roll" kp="50" kv="5"
+      forcerange="-25 25"/>
+  </actuator>
 </mujoco>
 """
 
@@ -79,7 +112,11 @@ def _table_geometry(hands_middle: np.ndarray) -> dict[str, str]:
         "mass": _fmt([TABLE_MASS_KG]),
         "robot_end": _fmt([-half[0], 0.0, 0.0]),
         "partner_end": _fmt([half[0], 0.0, 0.0]),
-        "partner_pos": _fmt(partner),
+        "support_pos": _fmt(partner - np.array([SUPPORT_HALF_M[0], 0.0, half[2]])),
+        "support_half": _fmt(SUPPORT_HALF_M),
+        "support_half_z": _fmt([SUPPORT_HALF_M[2]]),
+        "hands_mass": _fmt([2 * PARTNER_HAND_MASS_KG]),
+        "hands_inertia": _fmt(PARTNER_HANDS_INERTIA),
     }
 
 
@@ -153,7 +190,12 @@ def write_scene(path: Path, half_sitting: dict[str, list[float]]) -> None:
     for key_name, robot_q in (("half_sitting", half_q), ("carry", carry_robot)):
         qpos = scene.qpos0.copy()
         qpos[: robot.nq] = robot_q
+        # the partner's hands at the table's partner end (their joints are world slides)
+        end = scene.body_pos[scene.body("table").id] + np.array([TABLE_LENGTH_M / 2, 0.0, 0.0])
+        for axis, value in zip("xyz", end, strict=True):
+            qpos[scene.jnt_qposadr[scene.joint(f"partner_{axis}").id]] = value
         ctrl = [robot_q[robot.jnt_qposadr[robot.actuator_trnid[i, 0]]] for i in range(robot.nu)]
+        ctrl += [0.0] * (scene.nu - robot.nu)
         ET.SubElement(
             keyframe,
             "key",
@@ -161,7 +203,7 @@ def write_scene(path: Path, half_sitting: dict[str, list[float]]) -> None:
                 "name": key_name,
                 "qpos": _fmt(qpos),
                 "ctrl": _fmt(ctrl),
-                "mpos": _fmt(scene.body_pos[scene.body("partner_hands").id]),
+                "mpos": _fmt(scene.body_pos[scene.body("table_support").id]),
             },
         )
     ET.indent(root, space="  ")

@@ -305,6 +305,38 @@
     <position name="leg_right_5_joint" joint="leg_right_5_joint" kp="3200" kv="64" forcerange="-160 160" ctrlrange="-1.309 0.768" />
     <position name="leg_right_6_joint" joint="leg_right_6_joint" kp="2000" kv="40" forcerange="-100 100" ctrlrange="-0.5236 0.5236" />
   </actuator>
+  <custom>
+    <numeric name="velocity_limit:torso_1_joint" data="5.4" />
+    <numeric name="velocity_limit:torso_2_joint" data="5.4" />
+    <numeric name="velocity_limit:head_1_joint" data="1" />
+    <numeric name="velocity_limit:head_2_joint" data="1" />
+    <numeric name="velocity_limit:arm_left_1_joint" data="2.7" />
+    <numeric name="velocity_limit:arm_left_2_joint" data="3.66" />
+    <numeric name="velocity_limit:arm_left_3_joint" data="4.58" />
+    <numeric name="velocity_limit:arm_left_4_joint" data="4.58" />
+    <numeric name="velocity_limit:arm_left_5_joint" data="1.95" />
+    <numeric name="velocity_limit:arm_left_6_joint" data="1.76" />
+    <numeric name="velocity_limit:arm_left_7_joint" data="1.76" />
+    <numeric name="velocity_limit:arm_right_1_joint" data="2.7" />
+    <numeric name="velocity_limit:arm_right_2_joint" data="3.66" />
+    <numeric name="velocity_limit:arm_right_3_joint" data="4.58" />
+    <numeric name="velocity_limit:arm_right_4_joint" data="4.58" />
+    <numeric name="velocity_limit:arm_right_5_joint" data="1.95" />
+    <numeric name="velocity_limit:arm_right_6_joint" data="1.76" />
+    <numeric name="velocity_limit:arm_right_7_joint" data="1.76" />
+    <numeric name="velocity_limit:leg_left_1_joint" data="3.87" />
+    <numeric name="velocity_limit:leg_left_2_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_left_3_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_left_4_joint" data="7" />
+    <numeric name="velocity_limit:leg_left_5_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_left_6_joint" data="4.8" />
+    <numeric name="velocity_limit:leg_right_1_joint" data="3.87" />
+    <numeric name="velocity_limit:leg_right_2_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_right_3_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_right_4_joint" data="7" />
+    <numeric name="velocity_limit:leg_right_5_joint" data="5.8" />
+    <numeric name="velocity_limit:leg_right_6_joint" data="4.8" />
+  </custom>
   <sensor>
     <force name="wrist_left_ft_force" site="wrist_left_ft" />
     <torque name="wrist_left_ft_torque" site="wrist_left_ft" />

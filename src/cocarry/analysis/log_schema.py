@@ -89,6 +89,15 @@ WALKING_COLUMNS: tuple[Column, ...] = (
     Column("walk_safe_stop", "-", "1 while a solver fault forces the walking to a safe stop"),
 )
 
+#: Optional, after the walking columns, in the logs of hosts whose partner holds the table
+#: through modelled hands (the MuJoCo humanoid): the rest of the partner's wrench. A log
+#: without them is still a valid log (they are not required on loading).
+PARTNER_HOLD_COLUMNS: tuple[Column, ...] = (
+    Column("Fh_pitch", "N.m", "partner torque on the object, pitch (about its lateral axis)"),
+    Column("Fh_roll", "N.m", "partner torque on the object, roll (about its long axis)"),
+    Column("partner_saturated", "-", "1 while a component of the partner's wrench is at its limit"),
+)
+
 TEXT_COLUMNS: tuple[Column, ...] = (
     Column("primitive", "-", "primitive of the active planner ('none' for passive/oracle-free)"),
     Column(
@@ -103,6 +112,7 @@ TEXT_COLUMNS: tuple[Column, ...] = (
 ALL_COLUMNS = NUMERIC_COLUMNS + WALKING_COLUMNS + TEXT_COLUMNS
 BASE_NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
 NUMERIC_NAMES = BASE_NUMERIC_NAMES + tuple(c.name for c in WALKING_COLUMNS)
+PARTNER_HOLD_NAMES = tuple(c.name for c in PARTNER_HOLD_COLUMNS)
 TEXT_NAMES = tuple(c.name for c in TEXT_COLUMNS)
 BASE_TEXT_NAMES = TEXT_NAMES[:-1]
 
@@ -110,6 +120,6 @@ BASE_TEXT_NAMES = TEXT_NAMES[:-1]
 def schema_markdown(extra: tuple[Column, ...] = ()) -> str:
     """The schema as a Markdown table, for docs/log_format.md."""
     lines = ["| column | unit | meaning |", "| --- | --- | --- |"]
-    for col in (*ALL_COLUMNS, *extra):
+    for col in (*ALL_COLUMNS, *PARTNER_HOLD_COLUMNS, *extra):
         lines.append(f"| `{col.name}` | {col.unit} | {col.description} |")
     return "\n".join(lines)

@@ -108,6 +108,9 @@ class CarryController:
 
     def _start(self, time_s: float) -> None:
         mass = self.mass_estimator.estimate()
+        if self.params.mass_estimated_holding == "share":
+            # (7) what the wrists carried is this robot's share of M
+            mass /= self.params.mass_share
         self.mass_estimate_kg = mass
         share = self.params.share * mass
         # (7) each partner predicts its share of M; II.D: the yaw inertia is not compensated.

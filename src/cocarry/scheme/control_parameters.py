@@ -31,6 +31,14 @@ class ControlParameters(Parameters):
         gt=0.05,
         le=30.0,
     )
+    mass_estimated_holding: str = param(
+        "alone",
+        "-",
+        "how the object is held while M is estimated: 'alone' the robot holds all of it "
+        "(M = F_z / g); 'share' the partner (or a support) already holds its part, the "
+        "robot its share of (7) (M = F_z / (g mass_share))",
+        choices=["alone", "share"],
+    )
     startup_s: float = param(
         2.0,
         "s",

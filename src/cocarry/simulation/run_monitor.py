@@ -154,8 +154,13 @@ class RunMonitor:
         partner_body: Point | None,
         contacts: Contacts,
         walking: WalkingState | None,
+        extra: Sequence[float] = (),
     ) -> None:
-        """Write this tick's row, in the order of the log schema."""
+        """Write this tick's row, in the order of the log schema.
+
+        ``extra`` (after the walking columns): the values of the recorder's optional columns
+        (e.g. ``PARTNER_HOLD_COLUMNS``), in its order.
+        """
         x_yaw = float(out.position[3])
         cf, sf = math.cos(x_yaw), math.sin(x_yaw)
         vx, vy = out.velocity[:2].tolist()
@@ -214,6 +219,7 @@ class RunMonitor:
             values.extend(walking.reference_velocity_local)
             values.append(float(walking.safe_stop))
             texts = (*texts, str(walking.support_phase))
+        values.extend(extra)
         self.recorder.append(values, texts)
 
 

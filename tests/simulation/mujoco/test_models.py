@@ -80,7 +80,7 @@ def test_only_feet_and_table_collide() -> None:
         for g in range(model.ngeom)
         if model.geom_contype[g] or model.geom_conaffinity[g]
     }
-    assert colliding == {"floor", "left_foot", "right_foot", "table_top"}
+    assert colliding == {"floor", "left_foot", "right_foot", "table_top", "table_support_top"}
 
 
 def test_unknown_names_raise() -> None:

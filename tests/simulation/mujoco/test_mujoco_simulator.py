@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
+from cocarry.analysis.log_schema import NUMERIC_NAMES, PARTNER_HOLD_NAMES, TEXT_NAMES
 from cocarry.planning.primitive import Primitive
 from cocarry.scenario import load_scenario
 from cocarry.scheme.role import Role
@@ -124,7 +124,8 @@ def test_log_has_the_dyad_schema_and_same_seed_same_log() -> None:
     b = MujocoSimulator(scenario, seed=3)
     b.run()
     fa, fb = a.frame(), b.frame()
-    assert list(fa.columns) == [*NUMERIC_NAMES, *TEXT_NAMES]
+    # the dyad's schema, and the partner hold's optional columns
+    assert list(fa.columns) == [*NUMERIC_NAMES, *PARTNER_HOLD_NAMES, *TEXT_NAMES]
     pd.testing.assert_frame_equal(fa, fb)
 
 

@@ -14,7 +14,7 @@ def test_static_wrench_at_x_matches_the_applied_forces() -> None:
     mass = host.parameters.table.mass_kg
     gravity_world = host.model.opt.gravity.copy()
     # the partner pulls the table end 4 cm forward and 3 cm to the right of where it is:
-    # a known, non-trivial wrench (its impedance also holds the table level)
+    # a known, non-trivial wrench (its grip also holds the table level, within its limits)
     position, yaw = host.partner.end_pose(data)
     host.partner.set_target(position + np.array([0.04, -0.03, 0.0]), yaw + 0.05)
     host.run(3.0)
@@ -44,4 +44,7 @@ def test_static_wrench_at_x_matches_the_applied_forces() -> None:
     )
     np.testing.assert_allclose(force, expected_force, atol=0.3)
     np.testing.assert_allclose(torque, expected_torque, atol=0.3)
-    assert samples[-1].planar()[3] == pytest.approx(expected_torque[2], abs=0.3)
+    # the planar wrench's fourth component is the torque about z (averaged: a partner's
+    # pull leaves a micro-vibration of the grasp, a few N at 23 Hz, docs/mujoco.md)
+    planar_tz = np.mean([w.planar()[3] for w in samples])
+    assert planar_tz == pytest.approx(expected_torque[2], abs=0.3)

@@ -10,11 +10,13 @@ import mujoco
 import numpy as np
 
 from cocarry.errors import SolverFailure
+from cocarry.simulation.mujoco.errors import MujocoModelError
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel, warning_counts
 from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters, TableParameters
-from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.partner_hands import PartnerHands, hands_editor
 from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator, add_sole_sensors
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
+from cocarry.simulation.mujoco.table_support import TableSupport
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
 from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
 
@@ -101,9 +103,11 @@ class HumanoidHost:
         self._rng = rng if rng is not None else np.random.default_rng(0)
         self._start = hands_middle_start_world
         edit_table = table_editor(p.table)
+        edit_hands = hands_editor(p.partner)
 
         def edit(spec: mujoco.MjSpec) -> None:
             edit_table(spec)
+            edit_hands(spec)
             stiffen_servos(spec, p.leg_servo_stiffness_scale)
             stiffen_foot_contacts(spec, p.foot_contact_time_constant_s)
             add_sole_sensors(spec)
@@ -122,6 +126,12 @@ class HumanoidHost:
         self.sole_estimator = SoleWrenchEstimator(self.scene)
         self.grasp = TableGrasp(self.scene)
         self.partner = PartnerHands(self.scene, p.partner)
+        self.support = TableSupport(self.scene, p.support_removal_s)
+        # the robot's actuators come first in the scene (talos.xml is included first)
+        robot_actuators = [self.scene.actuator_id(j) for j in self.robot.actuated_joints]
+        if robot_actuators != list(range(self.robot.model.nu)):
+            raise MujocoModelError("the scene's first actuators must be the robot's, in order")
+        self._robot_ctrl = slice(0, self.robot.model.nu)
         key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
         posture = np.zeros(self.robot.model.nq)
         posture[self._robot_qpos] = key_qpos[self._scene_qpos]
@@ -133,7 +143,7 @@ class HumanoidHost:
         self.last_wrench: HandsWrench | None = None
         self.last_sole_wrenches: dict[str, SoleWrench] = {}
         self._tool_velocity: dict[str, np.ndarray] = {}
-        self._ctrl_previous = np.zeros(self.model.nu)
+        self._ctrl_previous = np.zeros(self.robot.model.nu)
         self._sensordata_sum = np.zeros(self.model.nsensordata)
         self._last_warning_time = -np.inf
         self._warnings_seen: dict[str, int] = {}
@@ -142,7 +152,11 @@ class HumanoidHost:
     # --- set-up --------------------------------------------------------------------------
 
     def reset(self) -> None:
-        """Back to the keyframe, the table at the hands and grasped, the partner holding it."""
+        """Back to the keyframe, the table at the hands and grasped, its other end on its stand.
+
+        The partner's hands grip the table's partner end (they carry only their own weight
+        until a partner model or :meth:`PartnerHands.set_target` commands them).
+        """
         model, data = self.model, self.data
         mujoco.mj_resetDataKeyframe(model, data, self.scene.keyframe_id(self._keyframe))
         mujoco.mj_forward(model, data)
@@ -150,6 +164,9 @@ class HumanoidHost:
             self._move_robot_on_floor(self._start)
         self.grasp.place_table_at_hands(data)
         self.grasp.attach(data)
+        self.support.place(data)
+        self.partner.grip(data)
+        mujoco.mj_forward(model, data)
         self.partner.hold_current(data)
         self.ik.reset(self.robot_qpos())
         self.targets = self.ik.current_targets()
@@ -163,7 +180,7 @@ class HumanoidHost:
         }
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
-        self._ctrl_previous = data.ctrl.copy()
+        self._ctrl_previous = data.ctrl[self._robot_ctrl].copy()
         self._tool_velocity = self._tool_velocities()
         self.last_wrench = self.wrench_estimator.estimate(data)
         self.last_sole_wrenches = self.sole_estimator.estimate(data)
@@ -305,12 +322,15 @@ class HumanoidHost:
         average = p.average_wrist_sensing
         sums = self._sensordata_sum
         sums[:] = 0.0
+        ctrl = data.ctrl
+        robot = self._robot_ctrl
+        self.support.step(data, self.time_s)
         for k in range(n):
             # joint targets ramped over the tick, as a joint controller faster than the
             # IK does: a step every tick excites the arms at 200 Hz, and the wrist
             # sensors sampled once per tick alias that into a force proportional to the
             # hands' velocity (measured: 280 N.s/m, more than B)
-            data.ctrl[:] = previous + (k + 1) / n * (target - previous) if interpolate else target
+            ctrl[robot] = previous + (k + 1) / n * (target - previous) if interpolate else target
             ta = time.perf_counter()
             self.partner.apply(data)
             tb = time.perf_counter()
@@ -319,6 +339,7 @@ class HumanoidHost:
                 sums += data.sensordata
             partner_s += tb - ta
         self._ctrl_previous = np.array(target, dtype=float)
+        self.partner.record(data)
         t2 = time.perf_counter()
         # the wrist readings averaged over the tick (anti-aliasing before the 200 Hz sampling)
         readings = sums / n if average else None
@@ -356,6 +377,10 @@ class HumanoidHost:
             out |= {"f_x_n": fx, "f_y_n": fy, "f_z_n": fz, "tau_z_nm": tz}
         force = self.partner.last_force_world
         out |= {f"partner_f_{a}_n": float(force[i]) for i, a in enumerate("xyz")}
+        torque = self.partner.last_wrench_joint[3:]
+        out |= {
+            f"partner_tau_{a}_nm": float(torque[i]) for i, a in enumerate(("yaw", "pitch", "roll"))
+        }
         return out
 
     def real_time_factor(self) -> float:

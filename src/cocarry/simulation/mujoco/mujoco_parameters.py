@@ -26,11 +26,28 @@ class TableParameters(Parameters):
 
 @dataclass(frozen=True)
 class PartnerImpedanceParameters(Parameters):
-    """Impedance coupling the partner's hands to the partner's end of the table.
+    """The partner's hands on the table's partner end: the arms' impedance, grip and limits.
 
-    The wrench applied on the table at its partner end is
-    ``f = K (p_target - p) + B (v_target - v) + w e_z`` and, for the yaw,
-    ``tau_z = K_yaw (yaw_target - yaw) + B_yaw (r_target - r)``; roll and pitch are held level.
+    The arms' wrench on the table, at its partner end, is either imposed by a human model
+    (force mode) or the impedance ``f = K (p_target - p) + B (v_target - v) + w e_z``,
+    ``tau_z = K_yaw (yaw_target - yaw) + B_yaw (r_target - r)``; the pitch and roll torques
+    are the grip's own stiffness and damping about the level pose. Every component is an
+    actuator of the partner's hands, clamped to a person's sustained wrench.
+
+    Sources of the human figures (orders of magnitude, for a 75 kg adult):
+
+    * hand endpoint stiffness 100-800 N/m at rest, higher with co-contraction (Mussa-Ivaldi,
+      Hogan and Bizzi 1985; Perreault, Kirsch and Crago 2004): the per-hand vertical
+      stiffness of 400 N/m used for the roll grip below, and the human model's arm gains;
+    * wrist stiffness: passive about 1-3 N.m/rad (Formica et al. 2012), a few times more
+      with co-contraction; peak isometric wrist moments 12 N.m in flexion, 7 N.m in
+      extension (Delp, Grierson and Buchanan 1996), of which about a third can be held for
+      minutes (Rohmert 1960's endurance curve): the pitch grip, two wrists;
+    * roll: the two hands, about 0.5 m apart, lifting differentially: ``2 k (d/2)^2`` =
+      50 N.m/rad with k = 400 N/m, limited by a sustained one-hand lift of 100 N;
+    * horizontal force: sustained two-handed push/pull acceptable to most men, 150 N
+      (Snook and Ciriello 1991); vertical: the NIOSH load constant of 23 kg, 230 N
+      (Waters et al. 1993).
     """
 
     stiffness_xyz: tuple[float, float, float] = param(
@@ -41,14 +58,39 @@ class PartnerImpedanceParameters(Parameters):
     )
     stiffness_yaw: float = param(20.0, "N.m/rad", "Yaw stiffness", ge=0.0)
     damping_yaw: float = param(5.0, "N.m.s/rad", "Yaw damping", ge=0.0)
-    stiffness_tilt: float = param(60.0, "N.m/rad", "Roll and pitch stiffness (hold level)", ge=0.0)
-    damping_tilt: float = param(6.0, "N.m.s/rad", "Roll and pitch damping", ge=0.0)
+    grip_stiffness_pitch: float = param(
+        8.0, "N.m/rad", "Pitch stiffness of the grip (two wrists, co-contracted)", ge=0.0, le=100.0
+    )
+    grip_damping_pitch: float = param(
+        0.5, "N.m.s/rad", "Pitch damping of the grip", ge=0.0, le=50.0
+    )
+    grip_stiffness_roll: float = param(
+        50.0,
+        "N.m/rad",
+        "Roll stiffness of the grip (the two hands' differential lift)",
+        ge=0.0,
+        le=300.0,
+    )
+    grip_damping_roll: float = param(5.0, "N.m.s/rad", "Roll damping of the grip", ge=0.0, le=100.0)
     weight_share: float = param(
         0.5,
         "-",
-        "Fraction of the table weight the partner carries as a feedforward",
+        "Fraction of the table weight the partner carries as a feedforward (impedance mode)",
         ge=0.0,
         le=1.0,
+    )
+    force_limit_xy_n: float = param(
+        150.0, "N", "The arms' largest horizontal force per world axis", gt=0.0, le=400.0
+    )
+    force_limit_z_n: float = param(230.0, "N", "The arms' largest vertical force", gt=0.0, le=500.0)
+    torque_limit_yaw_nm: float = param(
+        25.0, "N.m", "The arms' largest torque about the vertical", gt=0.0, le=100.0
+    )
+    torque_limit_pitch_nm: float = param(
+        10.0, "N.m", "The grip's largest pitch torque (two wrists)", gt=0.0, le=40.0
+    )
+    torque_limit_roll_nm: float = param(
+        25.0, "N.m", "The grip's largest roll torque (differential lift)", gt=0.0, le=100.0
     )
 
 
@@ -82,6 +124,15 @@ class WholeBodyIkParameters(Parameters):
     solver: str = param(
         "daqp", "-", "QP solver used by mink", choices=("daqp", "quadprog", "osqp", "proxqp")
     )
+    velocity_limit_scale: float | None = param(
+        1.0,
+        "-",
+        "The IK's joint speeds are kept within this fraction of the URDF velocity limits (a "
+        "hard limit of its QP, mink's VelocityLimit); None: off (arm joints then reached 1.5x "
+        "their limit, measured)",
+        gt=0.0,
+        le=1.0,
+    )
 
 
 @dataclass(frozen=True)
@@ -98,6 +149,14 @@ class HumanoidHostParameters(Parameters):
         PartnerImpedanceParameters(), "-", "Partner's hands"
     )
     ik: WholeBodyIkParameters = param(WholeBodyIkParameters(), "-", "Whole-body IK")
+    support_removal_s: float = param(
+        0.5,
+        "s",
+        "When the stand under the table's partner end starts to be taken away (the partner "
+        "holds its share by then; the scenario run sets it after the partner's grasp)",
+        ge=0.0,
+        le=60.0,
+    )
     leg_servo_stiffness_scale: float = param(
         10.0,
         "-",
@@ -254,10 +313,7 @@ class MujocoSimulatorParameters(Parameters):
     """The MuJoCo backend of a scenario run: host, walking, balance and failure checks."""
 
     host: HumanoidHostParameters = param(
-        # the tilt hold keeps the table level while the robot holds it alone (start-up)
-        HumanoidHostParameters(
-            partner=PartnerImpedanceParameters(stiffness_tilt=1500.0, damping_tilt=60.0)
-        ),
+        HumanoidHostParameters(),
         "-",
         "The humanoid host (the table's size and mass come from the scenario)",
     )

@@ -17,6 +17,7 @@ import time
 import mujoco
 import numpy as np
 
+from cocarry.analysis.log_schema import NUMERIC_NAMES, PARTNER_HOLD_NAMES
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.control.axes import STANDARD_GRAVITY
 from cocarry.devices.input_device import InputDevice
@@ -104,9 +105,14 @@ class MujocoSimulator(SimulationHost):
         sensor_rng, human_rng = rng.spawn(2)
 
         table = scenario.table
+        human = scenario.human
         host_parameters = dataclasses.replace(
             p.host,
             control_period_s=self.period_s,
+            # the stand under the partner's end goes once the partner's grip has built up
+            support_removal_s=(
+                human.grasp_time_s + human.grasp_ramp_s if scenario.has_partner else 0.0
+            ),
             table=TableParameters(
                 length_m=table.length_m,
                 width_m=table.width_m,
@@ -134,8 +140,15 @@ class MujocoSimulator(SimulationHost):
             )
         x_start = host.hands_middle_target
         carry_height = float(x_start[2])
+        # while M is estimated the partner's end rests on its stand (then on the partner's
+        # hands): the wrists measure the robot's share of (7), not all of M
+        control = (
+            dataclasses.replace(scenario.control, mass_estimated_holding="share")
+            if scenario.has_partner
+            else scenario.control
+        )
         self.carry_scenario = dataclasses.replace(
-            scenario, table=dataclasses.replace(table, height_m=carry_height)
+            scenario, table=dataclasses.replace(table, height_m=carry_height), control=control
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
         self.controller = build_controller(self.carry_scenario, self.intention, self.follower)
@@ -186,13 +199,15 @@ class MujocoSimulator(SimulationHost):
         self._pelvis = host.scene.body_id("base_link")
         self._table = host.scene.body_id("table")
 
-        self.recorder = RunRecorder()
+        self.recorder = RunRecorder(NUMERIC_NAMES + PARTNER_HOLD_NAMES)
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
         self.step_index = 0
         self.done = False
         self.failure: str | None = None
         self.partner_wrench = np.zeros(4)
+        #: The partner's wrench as applied by its arms (limited): x, y, z [N], yaw [N.m].
+        self.applied_partner_wrench = np.zeros(4)
         self.true_wrench = np.zeros(4)
         self.joystick: JoystickState = RELEASED
         self._table_half = self.monitor.table_half
@@ -351,9 +366,7 @@ class MujocoSimulator(SimulationHost):
         grasp = self.grasp_state()
         if self.partner is not None:
             self.partner_wrench = self.partner.step(t, grasp, out.role)
-        host.partner.apply_force(
-            self.partner_wrench[:3], np.array([0.0, 0.0, self.partner_wrench[3]])
-        )
+        host.partner.apply_force(self.partner_wrench[:3], float(self.partner_wrench[3]))
         lap("partner_model")
         before = dict(host.timings_s)
         self.telemetry = host.step()
@@ -364,6 +377,8 @@ class MujocoSimulator(SimulationHost):
         assert host.last_wrench is not None  # set by every host step
         self.true_wrench = host.last_wrench.planar()
         self.sensor.push(self.true_wrench)
+        applied = host.partner.last_wrench_joint
+        self.applied_partner_wrench = applied[:4].copy()
 
         pose = self.hands_pose()
         grasp = self.grasp_state()
@@ -388,7 +403,7 @@ class MujocoSimulator(SimulationHost):
             self.controller,
             self.partner,
             self.true_wrench,
-            self.partner_wrench,
+            self.applied_partner_wrench,
             pose,
             grasp.pose,
             grasp.velocity,
@@ -396,6 +411,7 @@ class MujocoSimulator(SimulationHost):
             partner_body,
             contacts,
             self.walking_state,
+            (float(applied[4]), float(applied[5]), float(host.partner.saturated)),
         )
         self.step_index += 1
         if self.monitor.finished(t, self.intention, self.leader_device):

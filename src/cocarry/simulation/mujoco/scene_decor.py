@@ -60,7 +60,9 @@ def scenario_scene_editor(
         if partner_figure is not None:
             partner_figure.add_articulated(spec)
         elif partner_body:
-            height = float(spec.body("partner_hands").pos[2])
+            # the hands' height: the table's partner end (the hands' body is at the origin,
+            # moved by its joints)
+            height = float(spec.body("table").pos[2] + spec.site("table_partner_end").pos[2])
             hands = [
                 (-STATUE_HANDS_OFFSET_M, float(spec.geom(f"partner_hand_{side}").pos[1]), height)
                 for side in ("left", "right")

@@ -22,6 +22,28 @@ def yaw_quaternion(yaw_rad: float) -> np.ndarray:
     return np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)])
 
 
+def weld_at_current_pose(
+    model: mujoco.MjModel, data: mujoco.MjData, equality: int, body1: int, body2: int
+) -> None:
+    """Activate the weld ``equality`` (body1 to body2) at their current relative pose.
+
+    The kinematics of ``data`` must be up to date (``mj_kinematics``).
+    """
+    inverse1 = np.zeros(4)
+    mujoco.mju_negQuat(inverse1, data.xquat[body1])
+    # relpose: pose of body2 in body1's frame
+    position_rel = np.zeros(3)
+    mujoco.mju_rotVecQuat(position_rel, data.xpos[body2] - data.xpos[body1], inverse1)
+    quat_rel = np.zeros(4)
+    mujoco.mju_mulQuat(quat_rel, inverse1, data.xquat[body2])
+    # anchor at body2's origin: with a relpose, MuJoCo does not move body1's anchor along
+    # with a non-zero one (checked: the table would jump)
+    model.eq_data[equality, 0:3] = 0.0
+    model.eq_data[equality, 3:6] = position_rel
+    model.eq_data[equality, 6:10] = quat_rel
+    data.eq_active[equality] = 1
+
+
 class TableGrasp:
     """Welds ``grasp_left`` and ``grasp_right`` between the wrists and the table.
 
@@ -76,24 +98,10 @@ class TableGrasp:
         """Activate both welds at the current relative poses of the wrists and the table."""
         model = self._humanoid.model
         mujoco.mj_kinematics(model, data)
-        table_pos = data.xpos[self._table_body]
-        table_quat = data.xquat[self._table_body]
         for side in SIDES:
-            eq = self._equality[side]
-            wrist = self._wrist_body[side]
-            wrist_inv = np.zeros(4)
-            mujoco.mju_negQuat(wrist_inv, data.xquat[wrist])
-            # relpose: pose of the table (body2) in the wrist (body1) frame
-            position_rel = np.zeros(3)
-            mujoco.mju_rotVecQuat(position_rel, table_pos - data.xpos[wrist], wrist_inv)
-            quat_rel = np.zeros(4)
-            mujoco.mju_mulQuat(quat_rel, wrist_inv, table_quat)
-            # anchor at the table origin: with a relpose, MuJoCo does not move body1's
-            # anchor along with a non-zero one (checked: the table would jump)
-            model.eq_data[eq, 0:3] = 0.0
-            model.eq_data[eq, 3:6] = position_rel
-            model.eq_data[eq, 6:10] = quat_rel
-            data.eq_active[eq] = 1
+            weld_at_current_pose(
+                model, data, self._equality[side], self._wrist_body[side], self._table_body
+            )
         logger.info("table grasped by both hands")
 
     def release(self, data: mujoco.MjData) -> None:

@@ -42,7 +42,8 @@ class WholeBodyIk:
 
     Priorities: the two feet are hard equality constraints of the QP (they must stay where
     the pattern generator puts them); the CoM, the hands and the posture are weighted tasks,
-    in decreasing cost order; joint ranges are hard limits. The IK integrates its own
+    in decreasing cost order; joint ranges and the URDF joint velocity limits (scaled by
+    ``velocity_limit_scale``) are hard limits. The IK integrates its own
     reference configuration (floating base included), as the Stack of Tasks does on HRP-2:
     the position-controlled joints then realise it; :meth:`reset` re-synchronises it.
 
@@ -96,6 +97,14 @@ class WholeBodyIk:
         self._posture = mink.PostureTask(model, cost=p.posture_cost)
         self._posture.set_target(np.array(posture_qpos, dtype=float))
         self._limits: list[mink.Limit] = [mink.ConfigurationLimit(model)]
+        self.velocity_limits: dict[str, float] = {}
+        if p.velocity_limit_scale is not None:
+            # the robot's own joint speed limits (URDF), as hard limits of the QP
+            self.velocity_limits = {
+                joint: p.velocity_limit_scale * limit
+                for joint, limit in robot.velocity_limits().items()
+            }
+            self._limits.append(mink.VelocityLimit(model, self.velocity_limits))
         self._tasks: list[mink.Task] = [self._com, *self._hands.values(), self._posture]
         if p.pelvis_orientation_cost > 0.0:
             self._tasks.append(self._pelvis)

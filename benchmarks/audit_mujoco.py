@@ -1,0 +1,158 @@
+"""Audit of the MuJoCo humanoid over seeds of the shipped scenarios: falls, gaps, joint speeds.
+
+Run with::
+
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/audit_mujoco.py \
+        [--seeds 0-7] [--scenarios straight_walk,two_doors,...] [--jobs 1] [--out audit.jsonl]
+
+For each run it prints one JSON line: the failure (fall, drop) if any, the largest gap between
+X and the hands' middle, the largest joint speed of the simulated robot over its URDF limit
+(``max_qvel_ratio``, over the actuated joints) and of the IK's reference (``max_ik_qvel_ratio``),
+the partner's largest wrench components, the CPU time per simulated second, and, before a
+fall, the hands' frontal speed and force. A summary follows. The velocity limits are read from
+the URDF of ``example-robot-data`` (the source of the model), so the audit does not depend on
+the model carrying them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+import xml.etree.ElementTree as ET
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
+
+
+def urdf_velocity_limits() -> dict[str, float]:
+    """Joint name -> URDF velocity limit [rad/s] of TALOS (``talos_reduced.urdf``)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "models"))
+    from robot_data import find_robot_data  # models/robot_data.py
+
+    path = find_robot_data("talos_data") / "robots" / "talos_reduced.urdf"
+    out = {}
+    for joint in ET.parse(path).getroot().findall("joint"):
+        limit = joint.find("limit")
+        if joint.get("type") == "revolute" and limit is not None:
+            out[joint.get("name", "")] = float(limit.get("velocity", "inf"))
+    return out
+
+
+def parse_seeds(text: str) -> list[int]:
+    seeds: list[int] = []
+    for part in text.split(","):
+        if "-" in part:
+            a, b = part.split("-")
+            seeds.extend(range(int(a), int(b) + 1))
+        else:
+            seeds.append(int(part))
+    return seeds
+
+
+def audit_run(name: str, seed: int) -> dict[str, object]:
+    """One scenario run with one seed on the MuJoCo humanoid, audited tick by tick."""
+    from cocarry.scenario import load_scenario
+    from cocarry.simulation.mujoco import MujocoSimulator
+
+    limits = urdf_velocity_limits()
+    cpu0 = time.process_time()
+    sim = MujocoSimulator(load_scenario(name), seed=seed)
+    host = sim.host
+    joints = host.scene.actuated_joints
+    vlim = np.array([limits[j] for j in joints])
+    dofs = host.scene.actuated_dof_addresses
+    robot = host.robot
+    ik_dofs = robot.actuated_dof_addresses
+    worst = np.zeros(len(joints))
+    worst_ik = np.zeros(len(joints))
+    q_prev = host.ik.configuration.q.copy()
+    cpu_loop = time.process_time()
+    while not sim.done:
+        sim.step()
+        worst = np.maximum(worst, np.abs(host.data.qvel[dofs]) / vlim)
+        q = host.ik.configuration.q
+        # the IK's reference joint speed over the tick (actuated joints are hinges)
+        qdot = np.zeros(robot.model.nv)
+        mujoco.mj_differentiatePos(robot.model, qdot, sim.period_s, q_prev, q)
+        worst_ik = np.maximum(worst_ik, np.abs(qdot[ik_dofs]) / vlim)
+        q_prev = q.copy()
+    cpu = time.process_time() - cpu_loop
+    frame = sim.frame()
+    gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
+    out: dict[str, object] = {
+        "scenario": name,
+        "seed": seed,
+        "failure": sim.failure,
+        "t_end": round(float(frame["t"].iloc[-1]), 3),
+        "goal": sim.goal_time_s is not None,
+        "collisions": sim.collisions,
+        "mpc_failures": sim.walking.failures,
+        "max_gap_m": round(float(gap.max()), 4),
+        "max_qvel_ratio": round(float(worst.max()), 3),
+        "max_qvel_joint": joints[int(worst.argmax())],
+        "max_ik_qvel_ratio": round(float(worst_ik.max()), 3),
+        "max_ik_qvel_joint": joints[int(worst_ik.argmax())],
+        "cpu_s_per_sim_s": round(cpu / max(sim.time_s, 1e-9), 4),
+        "setup_cpu_s": round(cpu_loop - cpu0, 3),
+    }
+    for column in ("Fh_x", "Fh_y", "Fh_z", "Fh_tau"):
+        if column in frame:
+            out[f"max_abs_{column}"] = round(float(frame[column].abs().max()), 2)
+    for column in ("Fh_roll", "Fh_pitch"):
+        if column in frame:
+            out[f"max_abs_{column}"] = round(float(frame[column].abs().max()), 2)
+    if sim.failure is not None:
+        # the last second before the failure: the hands' frontal speed and force
+        late = frame[frame["t"] > frame["t"].iloc[-1] - 1.0]
+        yaw = late["X_yaw"].to_numpy() if "X_yaw" in late else np.zeros(len(late))
+        vx, vy = late["dX_x"].to_numpy(), late["dX_y"].to_numpy()
+        fx, fy = late["Ftrue_x"].to_numpy(), late["Ftrue_y"].to_numpy()
+        frontal_v = vx * np.cos(yaw) + vy * np.sin(yaw)
+        frontal_f = fx * np.cos(yaw) + fy * np.sin(yaw)
+        out["before_fail_max_frontal_speed"] = round(float(np.abs(frontal_v).max()), 3)
+        out["before_fail_max_frontal_force"] = round(float(np.abs(frontal_f).max()), 2)
+        out["before_fail_max_gap_m"] = round(float(gap[late.index].max()), 4)
+    return out
+
+
+def main(argv: list[str] | None = None) -> list[dict[str, object]]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", default="0-7", help="seeds, e.g. 0-7 or 0,3,7")
+    parser.add_argument("--scenarios", default=",".join(SCENARIOS))
+    parser.add_argument("--jobs", type=int, default=1, help="parallel processes")
+    parser.add_argument("--out", type=Path, default=None, help="also append JSON lines here")
+    args = parser.parse_args(argv)
+    runs = [(n, s) for n in args.scenarios.split(",") for s in parse_seeds(args.seeds)]
+    results: list[dict[str, object]] = []
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        futures = [pool.submit(audit_run, n, s) for n, s in runs]
+        for future in futures:
+            result = future.result()
+            results.append(result)
+            line = json.dumps(result)
+            print(line, flush=True)
+            if args.out is not None:
+                with args.out.open("a") as stream:
+                    stream.write(line + "\n")
+    falls = [r for r in results if r["failure"] is not None]
+    print(
+        f"runs {len(results)}, failures {len(falls)}, "
+        f"max gap {max(float(str(r['max_gap_m'])) for r in results):.3f} m, "
+        f"max joint speed / limit {max(float(str(r['max_qvel_ratio'])) for r in results):.2f} "
+        f"(IK reference {max(float(str(r['max_ik_qvel_ratio'])) for r in results):.2f}), "
+        f"CPU per simulated second "
+        f"{np.mean([float(str(r['cpu_s_per_sim_s'])) for r in results]):.3f} s "
+        f"(real-time factor per CPU second "
+        f"{1.0 / np.mean([float(str(r['cpu_s_per_sim_s'])) for r in results]):.2f}x)"
+    )
+    return results
+
+
+if __name__ == "__main__":
+    main()

@@ -13,6 +13,10 @@ from cocarry.errors import SolverFailure
 from cocarry.simulation.mujoco.errors import MujocoModelError
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel, warning_counts
 from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters, TableParameters
+from cocarry.simulation.mujoco.hands_level_feedback import (
+    HandsLevelFeedback,
+    tilt_in_heading_frame,
+)
 from cocarry.simulation.mujoco.partner_hands import PartnerHands, hands_editor
 from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator, add_sole_sensors
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
@@ -132,6 +136,12 @@ class HumanoidHost:
         if robot_actuators != list(range(self.robot.model.nu)):
             raise MujocoModelError("the scene's first actuators must be the robot's, in order")
         self._robot_ctrl = slice(0, self.robot.model.nu)
+        self.level = (
+            HandsLevelFeedback(p.hands_level_gain_per_s, p.hands_level_max_rad, p.control_period_s)
+            if p.hands_level_gain_per_s is not None
+            else None
+        )
+        self._hand_sites = {s: self.scene.site_id(f"{s}_hand") for s in ("left", "right")}
         key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
         posture = np.zeros(self.robot.model.nq)
         posture[self._robot_qpos] = key_qpos[self._scene_qpos]
@@ -185,6 +195,8 @@ class HumanoidHost:
         self.last_wrench = self.wrench_estimator.estimate(data)
         self.last_sole_wrenches = self.sole_estimator.estimate(data)
         self._warnings_seen = {}
+        if self.level is not None:
+            self.level.reset()
 
     def _move_robot_on_floor(self, hands_middle_world: tuple[float, float, float]) -> None:
         # a rigid motion of the floating base about z: X goes to (x, y), turned by yaw
@@ -235,6 +247,9 @@ class HumanoidHost:
         pose = np.asarray(pose_x_world, dtype=float)
         self.hands_middle_target = pose.copy()
         frame = transform(pose[:3], float(pose[3]))
+        if self.level is not None:
+            # the hands' frame turned against the tilt they measure (HandsLevelFeedback)
+            frame[:3, :3] = frame[:3, :3] @ self.level.rotation()
         if offset_world is not None:
             frame = np.asarray(offset_world, dtype=float) @ frame
         self.targets = WholeBodyTargets(
@@ -345,6 +360,8 @@ class HumanoidHost:
         readings = sums / n if average else None
         self.last_wrench = self.sense(readings)
         self.last_sole_wrenches = self.sole_estimator.estimate(data, readings)
+        if self.level is not None:
+            self.level.step(*self.hands_tilt())
         t3 = time.perf_counter()
         self.timings_s["ik"] += t1 - t0
         self.timings_s["partner"] += partner_s
@@ -353,6 +370,21 @@ class HumanoidHost:
         self.ticks += 1
         self._check_warnings()
         return self.telemetry()
+
+    def hands_tilt(self) -> tuple[float, float]:
+        """Measured (roll, pitch) [rad] of the hands' frame X, in its heading frame.
+
+        From the hand sites' orientations (the robot's forward kinematics of its measured
+        joints and base), each mapped back to X's frame by its grasp offset.
+        """
+        data = self.data
+        z_axis = np.zeros(3)
+        for side, site in self._hand_sites.items():
+            rotation = data.site_xmat[site].reshape(3, 3)
+            # X's rotation implied by this hand: R_hand (R_hand in X)^-1
+            z_axis += rotation @ self._transform_hand_x[side][:3, :3].T[:, 2]
+        yaw = float(self.hands_middle_target[3])
+        return tilt_in_heading_frame(z_axis / np.linalg.norm(z_axis), yaw)
 
     def run(self, duration_s: float) -> list[dict[str, float]]:
         """Run control ticks for ``duration_s`` [s]; returns the telemetry of each tick."""

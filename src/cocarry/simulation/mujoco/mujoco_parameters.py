@@ -149,6 +149,18 @@ class HumanoidHostParameters(Parameters):
         PartnerImpedanceParameters(), "-", "Partner's hands"
     )
     ik: WholeBodyIkParameters = param(WholeBodyIkParameters(), "-", "Whole-body IK")
+    hands_level_gain_per_s: float | None = param(
+        3.0,
+        "1/s",
+        "Integral gain of the hands' level feedback (HandsLevelFeedback: their measured roll "
+        "and pitch fed back into their targets); None: off (the table rolled 18 degrees in "
+        "turn_in_place and was dropped, measured)",
+        gt=0.0,
+        le=50.0,
+    )
+    hands_level_max_rad: float = param(
+        0.2, "rad", "Bound of the level feedback's roll and pitch corrections", gt=0.0, le=0.5
+    )
     support_removal_s: float = param(
         0.5,
         "s",

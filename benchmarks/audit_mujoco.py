@@ -64,9 +64,10 @@ def audit_run(name: str, seed: int) -> dict[str, object]:
     cpu0 = time.process_time()
     sim = MujocoSimulator(load_scenario(name), seed=seed)
     host = sim.host
-    joints = host.scene.actuated_joints
+    # the robot's joints (the scene's first actuators; the partner's hands come after)
+    joints = host.robot.actuated_joints
     vlim = np.array([limits[j] for j in joints])
-    dofs = host.scene.actuated_dof_addresses
+    dofs = host.scene.actuated_dof_addresses[: len(joints)]
     robot = host.robot
     ik_dofs = robot.actuated_dof_addresses
     worst = np.zeros(len(joints))

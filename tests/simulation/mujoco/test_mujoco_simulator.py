@@ -153,15 +153,19 @@ def test_render_a_few_frames(tmp_path) -> None:
     assert rendered.video_path.stat().st_size > 0
 
 
-# slow: about 7 s each (two_doors 12 s) of wall time
+# slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
+# benchmarks/audit_mujoco.py
+@pytest.mark.parametrize("seed_offset", [0, 1])
 @pytest.mark.parametrize(
     "name",
     ["straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn"],
 )
-def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
+def test_scenario_succeeds_on_the_humanoid(name: str, seed_offset: int) -> None:
     # the whole scenario, to the end of the partner's script (the final stop included): the
-    # table ends in the goal, no fall, no drop, no collision, no failed MPC solve
-    sim = MujocoSimulator(load_scenario(name))
+    # table ends in the goal, no fall, no drop, no collision, no failed MPC solve; with the
+    # scenario's seed and the next one (the partner's and the sensors' noise)
+    scenario = load_scenario(name)
+    sim = MujocoSimulator(scenario, seed=scenario.seed + seed_offset)
     sim.run()
     frame = sim.frame()
     assert sim.failure is None
@@ -175,7 +179,7 @@ def test_scenario_succeeds_on_the_humanoid(name: str) -> None:
     # the hands follow X: the body keeps up with the partner
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     assert gap.max() < 0.1
-    if name == "straight_walk":
+    if name == "straight_walk" and seed_offset == 0:
         # at rest (the partner stopped, the body with the hands) the regulator's integral no
         # longer keeps the robot stepping in place
         assert sim.walking_state.timing_phase == "standing"

@@ -139,8 +139,7 @@ class PartnerHands:
         #: The arms' last applied wrench (actuator forces): x, y, z [N] (z net of the hands'
         #: weight), yaw, pitch, roll [N.m] about the hinge axes.
         self.last_wrench_joint = np.zeros(6)
-        #: World torque [N.m] of the last hinge torques (updated by :meth:`record`).
-        self.last_torque_world = np.zeros(3)
+        self._data: mujoco.MjData | None = None
         self.saturated = False
 
     # --- state of the table end -----------------------------------------------------------
@@ -169,6 +168,7 @@ class PartnerHands:
         roll = float(np.arctan2(rotation[2, 1], rotation[2, 2]))
         data.qpos[self._qpos] = [*position, yaw, pitch, roll]
         data.qvel[self._dof] = 0.0
+        mujoco.mj_kinematics(self._model, data)
         weld_at_current_pose(self._model, data, self._equality, self._hands, self._table)
 
     def is_gripping(self, data: mujoco.MjData) -> bool:
@@ -267,10 +267,15 @@ class PartnerHands:
         axes = data.xaxis[self._joints[3:]].T  # columns: yaw, pitch, roll axes, world
         return np.linalg.solve(axes.T, self.last_wrench_joint[3:])
 
+    @property
+    def last_torque_world(self) -> np.ndarray:
+        """World torque [N.m] of the arms' last hinge torques (see :meth:`torque_world`)."""
+        return np.zeros(3) if self._data is None else self.torque_world(self._data)
+
     def record(self, data: mujoco.MjData) -> None:
         """Read the arms' applied wrench (their actuators' forces), once per control tick."""
+        self._data = data
         applied = data.actuator_force[self.actuators]
         self.saturated = bool(np.any(np.abs(applied) >= self._limits - 1e-9))
         self.last_wrench_joint = applied.copy()
         self.last_wrench_joint[2] -= self.hands_weight_n
-        self.last_torque_world = self.torque_world(data)

@@ -120,6 +120,7 @@ BASE_TEXT_NAMES = TEXT_NAMES[:-1]
 def schema_markdown(extra: tuple[Column, ...] = ()) -> str:
     """The schema as a Markdown table, for docs/log_format.md."""
     lines = ["| column | unit | meaning |", "| --- | --- | --- |"]
-    for col in (*ALL_COLUMNS, *PARTNER_HOLD_COLUMNS, *extra):
+    columns = (*NUMERIC_COLUMNS, *WALKING_COLUMNS, *PARTNER_HOLD_COLUMNS, *TEXT_COLUMNS)
+    for col in (*columns, *extra):
         lines.append(f"| `{col.name}` | {col.unit} | {col.description} |")
     return "\n".join(lines)

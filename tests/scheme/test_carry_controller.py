@@ -7,6 +7,7 @@ import pytest
 
 from cocarry.control import STANDARD_GRAVITY
 from cocarry.devices import Button, JoystickState
+from cocarry.errors import InvalidParameter
 from cocarry.planning import (
     FollowerParameters,
     JoystickLeader,
@@ -52,6 +53,23 @@ def test_mass_is_estimated_at_start_up_and_shared():
         t += dt
         out = ctrl.step(t, _weight(6.0))
     np.testing.assert_allclose(out.position, POSE, atol=1e-9)
+
+
+def test_mass_estimated_while_the_partner_holds_its_share():
+    # the object's other end already held: the wrists measure the robot's share of (7)
+    ctrl = _controller(ControlParameters(mass_estimated_holding="share"))
+    t, dt = 0.0, ctrl.params.period_s
+    while t < ctrl.params.startup_s - 1e-9:
+        ctrl.step(t, _weight(6.0))
+        t += dt
+    assert ctrl.step(t, _weight(6.0)).running
+    assert ctrl.mass_estimate_kg == pytest.approx(12.0)
+    np.testing.assert_allclose(ctrl.law.mass, [6.0, 6.0, 6.0, 0.0])
+
+
+def test_invalid_mass_estimation_holding_names_the_key():
+    with pytest.raises(InvalidParameter, match="mass_estimated_holding"):
+        ControlParameters.from_dict({"mass_estimated_holding": "both"})
 
 
 def test_role_switch_is_bumpless_and_keeps_the_same_law():

@@ -8,6 +8,9 @@ Two loops: the host alone standing with the table (physics 1 kHz, sensing and wh
 200 Hz), and the full scenario loop of the ``mujoco`` backend (controller with its planner,
 walking MPC and regulator, partner model, IK, physics, sensing, collisions and log). The
 scenario run stops early if the robot falls; the figures are per simulated second either way.
+Both real-time factors are printed: by the wall clock and per CPU second of the process (the
+one to compare on a shared machine). The full audit over seeds (falls, gaps, joint speeds,
+CPU per simulated second) is ``benchmarks/audit_mujoco.py``.
 """
 
 from __future__ import annotations
@@ -25,9 +28,10 @@ def bench_host(duration_s: float) -> dict[str, float]:
     host = HumanoidHost()
     host.run(0.1)  # warm-up (solver set-up, caches)
     host.reset()
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     host.run(duration_s)
     wall = time.perf_counter() - start
+    cpu = time.process_time() - cpu_start
     ticks = host.ticks
     steps = ticks * host.parameters.substeps
     print(f"host standing with the table, {duration_s:.1f} s simulated, {ticks} control ticks")
@@ -39,16 +43,19 @@ def bench_host(duration_s: float) -> dict[str, float]:
             f"{name:<14} {total:>10.3f} {total / per_call[name] * 1e6:>14.1f} {total / spent:>6.1%}"
         )
     factor = duration_s / wall
-    print(f"real-time factor (wall clock): {factor:.2f}x\n")
-    return {"host_real_time_factor": factor}
+    print(
+        f"real-time factor (wall clock): {factor:.2f}x; per CPU second: {duration_s / cpu:.2f}x\n"
+    )
+    return {"host_real_time_factor": factor, "host_real_time_factor_cpu": duration_s / cpu}
 
 
 def bench_scenario(name: str, duration_s: float) -> dict[str, float]:
     scenario = dataclasses.replace(load_scenario(name), duration_s=duration_s)
     sim = MujocoSimulator(scenario)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     sim.run()
     wall = time.perf_counter() - start
+    cpu = time.process_time() - cpu_start
     ticks = sim.step_index
     print(f"full loop, scenario {name}: {sim.time_s:.2f} s simulated, {ticks} ticks")
     if sim.failure:
@@ -58,8 +65,11 @@ def bench_scenario(name: str, duration_s: float) -> dict[str, float]:
     for component, total in sim.timings_s.items():
         print(f"{component:<14} {total:>10.3f} {total / ticks * 1e6:>14.1f} {total / spent:>6.1%}")
     factor = sim.time_s / wall
-    print(f"real-time factor (wall clock, whole loop): {factor:.2f}x")
-    return {"loop_real_time_factor": factor, **sim.timings_s}
+    per_cpu = sim.time_s / cpu
+    # on a shared machine the wall clock counts the other processes' time: the CPU figure
+    # is the one to compare
+    print(f"real-time factor (whole loop): wall clock {factor:.2f}x, per CPU second {per_cpu:.2f}x")
+    return {"loop_real_time_factor": factor, "loop_real_time_factor_cpu": per_cpu, **sim.timings_s}
 
 
 def main(argv: list[str] | None = None) -> dict[str, float]:

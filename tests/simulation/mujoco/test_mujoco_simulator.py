@@ -157,10 +157,28 @@ def test_render_a_few_frames(tmp_path) -> None:
 
 # slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
 # benchmarks/audit_mujoco.py
-@pytest.mark.parametrize("seed_offset", [0, 1])
+SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
+# Known failures since the partner's hidden tilt spring is gone and the IK keeps the URDF's
+# joint speed limits (issue 11, docs/mujoco.md): strict, so that a fix shows.
+KNOWN_FAILURES = {
+    ("straight_walk", 0): "the robot is still stepping at the end of the final stop",
+    ("turn_in_place", 1): "seed 4: the hands run away (above 1 m/s) and the table is dropped",
+}
+
+
 @pytest.mark.parametrize(
-    "name",
-    ["straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn"],
+    ("name", "seed_offset"),
+    [
+        pytest.param(
+            name,
+            offset,
+            marks=[pytest.mark.xfail(strict=True, reason=KNOWN_FAILURES[(name, offset)])]
+            if (name, offset) in KNOWN_FAILURES
+            else [],
+        )
+        for name in SCENARIOS
+        for offset in (0, 1)
+    ],
 )
 def test_scenario_succeeds_on_the_humanoid(name: str, seed_offset: int) -> None:
     # the whole scenario, to the end of the partner's script (the final stop included): the

@@ -112,6 +112,15 @@ WALKING_COLUMNS: tuple[Column, ...] = (
     Column("walk_safe_stop", "-", "1 while a solver fault forces the walking to a safe stop"),
 )
 
+#: Optional, after the walking columns, in the logs of hosts whose partner holds the table
+#: through modelled hands (the MuJoCo humanoid): the rest of the partner's wrench. A log
+#: without them is still a valid log (they are not required on loading).
+PARTNER_HOLD_COLUMNS: tuple[Column, ...] = (
+    Column("Fh_pitch", "N.m", "partner torque on the object, pitch (about its lateral axis)"),
+    Column("Fh_roll", "N.m", "partner torque on the object, roll (about its long axis)"),
+    Column("partner_saturated", "-", "1 while a component of the partner's wrench is at its limit"),
+)
+
 TEXT_COLUMNS: tuple[Column, ...] = (
     Column("primitive", "-", "primitive of the active planner ('none' for passive/oracle-free)"),
     Column(
@@ -133,6 +142,7 @@ TEXT_COLUMNS: tuple[Column, ...] = (
 ALL_COLUMNS = NUMERIC_COLUMNS + WALKING_COLUMNS + TEXT_COLUMNS
 BASE_NUMERIC_NAMES = tuple(c.name for c in NUMERIC_COLUMNS)
 NUMERIC_NAMES = BASE_NUMERIC_NAMES + tuple(c.name for c in WALKING_COLUMNS)
+PARTNER_HOLD_NAMES = tuple(c.name for c in PARTNER_HOLD_COLUMNS)
 TEXT_NAMES = tuple(c.name for c in TEXT_COLUMNS)
 BASE_TEXT_NAMES = TEXT_NAMES[:-2]
 # Columns added after the first logs were written: filled ('none') when an older log lacks them.
@@ -142,6 +152,7 @@ LATER_TEXT_NAMES = ("joystick",)
 def schema_markdown(extra: tuple[Column, ...] = ()) -> str:
     """The schema as a Markdown table, for docs/log_format.md."""
     lines = ["| column | unit | meaning |", "| --- | --- | --- |"]
-    for col in (*ALL_COLUMNS, *extra):
+    columns = (*NUMERIC_COLUMNS, *WALKING_COLUMNS, *PARTNER_HOLD_COLUMNS, *TEXT_COLUMNS)
+    for col in (*columns, *extra):
         lines.append(f"| `{col.name}` | {col.unit} | {col.description} |")
     return "\n".join(lines)

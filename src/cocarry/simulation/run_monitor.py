@@ -157,8 +157,13 @@ class RunMonitor:
         partner_body: Point | None,
         contacts: Contacts,
         walking: WalkingState | None,
+        extra: Sequence[float] = (),
     ) -> None:
-        """Write this tick's row, in the order of the log schema."""
+        """Write this tick's row, in the order of the log schema.
+
+        ``extra`` (after the walking columns): the values of the recorder's optional columns
+        (e.g. ``PARTNER_HOLD_COLUMNS``), in its order.
+        """
         x_yaw = float(out.position[3])
         cf, sf = math.cos(x_yaw), math.sin(x_yaw)
         vx, vy = out.velocity[:2].tolist()
@@ -222,6 +227,7 @@ class RunMonitor:
             values.append(float(walking.safe_stop))
         support = "none" if walking is None else str(walking.support_phase)
         texts = (*texts, support, joystick_text(controller.joystick))
+        values.extend(extra)
         self.recorder.append(values, texts)
 
 

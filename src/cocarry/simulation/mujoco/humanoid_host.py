@@ -10,11 +10,17 @@ import mujoco
 import numpy as np
 
 from cocarry.errors import SolverFailure
+from cocarry.simulation.mujoco.errors import MujocoModelError
+from cocarry.simulation.mujoco.hands_level_feedback import (
+    HandsLevelFeedback,
+    tilt_in_heading_frame,
+)
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel, warning_counts
 from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters, TableParameters
-from cocarry.simulation.mujoco.partner_hands import PartnerHands
+from cocarry.simulation.mujoco.partner_hands import PartnerHands, hands_editor
 from cocarry.simulation.mujoco.sole_wrench import SoleWrench, SoleWrenchEstimator, add_sole_sensors
 from cocarry.simulation.mujoco.table_grasp import TableGrasp
+from cocarry.simulation.mujoco.table_support import TableSupport
 from cocarry.simulation.mujoco.whole_body_ik import WholeBodyIk, WholeBodyTargets
 from cocarry.simulation.mujoco.wrist_wrench import HandsWrench, WristWrenchEstimator
 
@@ -22,6 +28,9 @@ logger = logging.getLogger(__name__)
 
 TIMED_COMPONENTS = ("sensing", "ik", "partner", "physics")
 WARNING_PERIOD_S = 1.0
+#: MuJoCo's warning counters are read every this many ticks (they accumulate; reading them
+#: is a Python loop over the warning kinds, 3 % of the tick when done every tick, measured).
+WARNING_CHECK_TICKS = 20
 
 
 def table_editor(table: TableParameters):
@@ -101,9 +110,11 @@ class HumanoidHost:
         self._rng = rng if rng is not None else np.random.default_rng(0)
         self._start = hands_middle_start_world
         edit_table = table_editor(p.table)
+        edit_hands = hands_editor(p.partner)
 
         def edit(spec: mujoco.MjSpec) -> None:
             edit_table(spec)
+            edit_hands(spec)
             stiffen_servos(spec, p.leg_servo_stiffness_scale)
             stiffen_foot_contacts(spec, p.foot_contact_time_constant_s)
             add_sole_sensors(spec)
@@ -122,6 +133,18 @@ class HumanoidHost:
         self.sole_estimator = SoleWrenchEstimator(self.scene)
         self.grasp = TableGrasp(self.scene)
         self.partner = PartnerHands(self.scene, p.partner)
+        self.support = TableSupport(self.scene, p.support_removal_s)
+        # the robot's actuators come first in the scene (talos.xml is included first)
+        robot_actuators = [self.scene.actuator_id(j) for j in self.robot.actuated_joints]
+        if robot_actuators != list(range(self.robot.model.nu)):
+            raise MujocoModelError("the scene's first actuators must be the robot's, in order")
+        self._robot_ctrl = slice(0, self.robot.model.nu)
+        self.level = (
+            HandsLevelFeedback(p.hands_level_gain_per_s, p.hands_level_max_rad, p.control_period_s)
+            if p.hands_level_gain_per_s is not None
+            else None
+        )
+        self._hand_sites = {s: self.scene.site_id(f"{s}_hand") for s in ("left", "right")}
         key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
         posture = np.zeros(self.robot.model.nq)
         posture[self._robot_qpos] = key_qpos[self._scene_qpos]
@@ -133,7 +156,7 @@ class HumanoidHost:
         self.last_wrench: HandsWrench | None = None
         self.last_sole_wrenches: dict[str, SoleWrench] = {}
         self._tool_velocity: dict[str, np.ndarray] = {}
-        self._ctrl_previous = np.zeros(self.model.nu)
+        self._ctrl_previous = np.zeros(self.robot.model.nu)
         self._sensordata_sum = np.zeros(self.model.nsensordata)
         self._last_warning_time = -np.inf
         self._warnings_seen: dict[str, int] = {}
@@ -142,7 +165,11 @@ class HumanoidHost:
     # --- set-up --------------------------------------------------------------------------
 
     def reset(self) -> None:
-        """Back to the keyframe, the table at the hands and grasped, the partner holding it."""
+        """Back to the keyframe, the table at the hands and grasped, its other end on its stand.
+
+        The partner's hands grip the table's partner end (they carry only their own weight
+        until a partner model or :meth:`PartnerHands.set_target` commands them).
+        """
         model, data = self.model, self.data
         mujoco.mj_resetDataKeyframe(model, data, self.scene.keyframe_id(self._keyframe))
         mujoco.mj_forward(model, data)
@@ -150,6 +177,9 @@ class HumanoidHost:
             self._move_robot_on_floor(self._start)
         self.grasp.place_table_at_hands(data)
         self.grasp.attach(data)
+        self.support.place(data)
+        self.partner.grip(data)
+        mujoco.mj_forward(model, data)
         self.partner.hold_current(data)
         self.ik.reset(self.robot_qpos())
         self.targets = self.ik.current_targets()
@@ -163,11 +193,13 @@ class HumanoidHost:
         }
         self.timings_s = dict.fromkeys(TIMED_COMPONENTS, 0.0)
         self.ticks = 0
-        self._ctrl_previous = data.ctrl.copy()
+        self._ctrl_previous = data.ctrl[self._robot_ctrl].copy()
         self._tool_velocity = self._tool_velocities()
         self.last_wrench = self.wrench_estimator.estimate(data)
         self.last_sole_wrenches = self.sole_estimator.estimate(data)
         self._warnings_seen = {}
+        if self.level is not None:
+            self.level.reset()
 
     def _move_robot_on_floor(self, hands_middle_world: tuple[float, float, float]) -> None:
         # a rigid motion of the floating base about z: X goes to (x, y), turned by yaw
@@ -218,6 +250,9 @@ class HumanoidHost:
         pose = np.asarray(pose_x_world, dtype=float)
         self.hands_middle_target = pose.copy()
         frame = transform(pose[:3], float(pose[3]))
+        if self.level is not None:
+            # the hands' frame turned against the tilt they measure (HandsLevelFeedback)
+            frame[:3, :3] = frame[:3, :3] @ self.level.rotation()
         if offset_world is not None:
             frame = np.asarray(offset_world, dtype=float) @ frame
         self.targets = WholeBodyTargets(
@@ -299,39 +334,67 @@ class HumanoidHost:
             # safe behaviour: keep the previous joint targets
             self._warn("ik", "whole-body IK failed; joint targets held")
         t1 = time.perf_counter()
-        partner_s = 0.0
         n = p.substeps
-        interpolate = p.interpolate_joint_targets
         average = p.average_wrist_sensing
         sums = self._sensordata_sum
         sums[:] = 0.0
-        for k in range(n):
-            # joint targets ramped over the tick, as a joint controller faster than the
-            # IK does: a step every tick excites the arms at 200 Hz, and the wrist
-            # sensors sampled once per tick alias that into a force proportional to the
-            # hands' velocity (measured: 280 N.s/m, more than B)
-            data.ctrl[:] = previous + (k + 1) / n * (target - previous) if interpolate else target
-            ta = time.perf_counter()
-            self.partner.apply(data)
-            tb = time.perf_counter()
+        ctrl = data.ctrl
+        robot = self._robot_ctrl
+        self.support.step(data, self.time_s)
+        # the partner's arms: their input is constant over the tick (a human model's wrench,
+        # or the impedance's targets; its stiffness and damping act at every physics step
+        # through the actuators' bias)
+        self.partner.apply(data)
+        t_partner = time.perf_counter()
+        # joint targets ramped over the tick, as a joint controller faster than the IK does:
+        # a step every tick excites the arms at 200 Hz, and the wrist sensors sampled once per
+        # tick alias that into a force proportional to the hands' velocity (measured:
+        # 280 N.s/m, more than B)
+        ramp = (target - previous) / n if p.interpolate_joint_targets else None
+        if ramp is None:
+            ctrl[robot] = target
+        else:
+            ctrl[robot] = previous
+        for _ in range(n):
+            if ramp is not None:
+                ctrl[robot] += ramp
             mujoco.mj_step(self.model, data)
             if average:
                 sums += data.sensordata
-            partner_s += tb - ta
+        partner_s = t_partner - t1
         self._ctrl_previous = np.array(target, dtype=float)
+        self.partner.record(data)
         t2 = time.perf_counter()
         # the wrist readings averaged over the tick (anti-aliasing before the 200 Hz sampling)
         readings = sums / n if average else None
         self.last_wrench = self.sense(readings)
         self.last_sole_wrenches = self.sole_estimator.estimate(data, readings)
+        if self.level is not None:
+            self.level.step(*self.hands_tilt())
         t3 = time.perf_counter()
         self.timings_s["ik"] += t1 - t0
         self.timings_s["partner"] += partner_s
         self.timings_s["physics"] += t2 - t1 - partner_s
         self.timings_s["sensing"] += t3 - t2
         self.ticks += 1
-        self._check_warnings()
+        if self.ticks % WARNING_CHECK_TICKS == 0:
+            self._check_warnings()
         return self.telemetry()
+
+    def hands_tilt(self) -> tuple[float, float]:
+        """Measured (roll, pitch) [rad] of the hands' frame X, in its heading frame.
+
+        From the hand sites' orientations (the robot's forward kinematics of its measured
+        joints and base), each mapped back to X's frame by its grasp offset.
+        """
+        data = self.data
+        z_axis = np.zeros(3)
+        for side, site in self._hand_sites.items():
+            rotation = data.site_xmat[site].reshape(3, 3)
+            # X's rotation implied by this hand: R_hand (R_hand in X)^-1
+            z_axis += rotation @ self._transform_hand_x[side][:3, :3].T[:, 2]
+        yaw = float(self.hands_middle_target[3])
+        return tilt_in_heading_frame(z_axis / np.linalg.norm(z_axis), yaw)
 
     def run(self, duration_s: float) -> list[dict[str, float]]:
         """Run control ticks for ``duration_s`` [s]; returns the telemetry of each tick."""
@@ -356,6 +419,10 @@ class HumanoidHost:
             out |= {"f_x_n": fx, "f_y_n": fy, "f_z_n": fz, "tau_z_nm": tz}
         force = self.partner.last_force_world
         out |= {f"partner_f_{a}_n": float(force[i]) for i, a in enumerate("xyz")}
+        torque = self.partner.last_wrench_joint[3:]
+        out |= {
+            f"partner_tau_{a}_nm": float(torque[i]) for i, a in enumerate(("yaw", "pitch", "roll"))
+        }
         return out
 
     def real_time_factor(self) -> float:

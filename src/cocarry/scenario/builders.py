@@ -13,9 +13,11 @@ from cocarry.devices.bci_source import BciSource
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.scripted_operator import ScriptedOperator
 from cocarry.devices.scripted_timeline import ScriptedTimeline
+from cocarry.planning.adaptive_follower import AdaptiveFollower
 from cocarry.planning.bci_leader import BciLeader
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.joystick_leader import JoystickLeader
+from cocarry.planning.learned_follower import LearnedFollower
 from cocarry.planning.oracle_follower import OracleFollower
 from cocarry.planning.passive_follower import PassiveFollower
 from cocarry.planning.planner import Planner
@@ -39,13 +41,17 @@ def build_intention(scenario: Scenario) -> IntentionScript:
 
 
 def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory | None) -> Planner:
-    """The follower planner ``kind`` (proactive, passive or oracle)."""
+    """The follower planner ``kind`` (one of FOLLOWERS)."""
     p = scenario.planner
     period = scenario.control.period_s
     if kind == "proactive":
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "passive":
         return PassiveFollower()
+    if kind == "adaptive":
+        return AdaptiveFollower(p.template, p.adaptive, period)
+    if kind == "learned":
+        return LearnedFollower(p.template, p.learned, period)
     if kind == "oracle":
         if intention is None:
             raise ValueError("the oracle follower needs the partner's intention")

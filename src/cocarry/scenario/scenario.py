@@ -8,6 +8,8 @@ from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
 from cocarry.parameters import Parameters, param
+from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
+from cocarry.planning.learned_parameters import LearnedFollowerParameters
 from cocarry.planning.planner_parameters import (
     FollowerParameters,
     LeaderParameters,
@@ -25,7 +27,7 @@ from cocarry.simulation.world.wall import Wall
 from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 from cocarry.walking.walking_parameters import WalkingParameters
 
-FOLLOWERS = ("proactive", "passive", "oracle")
+FOLLOWERS = ("proactive", "passive", "oracle", "adaptive", "learned")
 
 
 @dataclass(frozen=True)
@@ -49,6 +51,12 @@ class PlannerSetup(Parameters):
     template: TemplateParameters = param(TemplateParameters(), "-", "filter (11) and default V")
     proactive: FollowerParameters = param(FollowerParameters(), "-", "thresholds of III.C")
     leader: LeaderParameters = param(LeaderParameters(), "-", "joystick leader amplitudes")
+    adaptive: AdaptiveFollowerParameters = param(
+        AdaptiveFollowerParameters(), "-", "the adaptive follower (beyond the paper)"
+    )
+    learned: LearnedFollowerParameters = param(
+        LearnedFollowerParameters(), "-", "the learned follower (regressed intention)"
+    )
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,199 @@
+"""The adaptive follower: the partner's intended velocity estimated, then played (beyond III.C).
+
+Where the paper's follower thresholds the object's velocity and sets a fixed default V on a
+transition, this one estimates the partner's intended velocity and pose continuously
+(:class:`IntentionVelocityEstimator`, a Kalman filter through the partner's nominal
+impedance), decides which components of the motion are active by evidence accumulated over
+time with hysteresis, and plays the estimate itself as V, combined components included
+(walk + side). Xd is pulled onto the estimated intended pose, so the partner is not left
+behind by the estimate's lag. It reports the primitive it believes, for recognition.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Protocol
+
+import numpy as np
+
+from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
+from cocarry.planning.desired_trajectory import DesiredTrajectory
+from cocarry.planning.intention_velocity_estimator import (
+    IntentionEstimate,
+    IntentionVelocityEstimator,
+)
+from cocarry.planning.planner import Planner, PlannerObservation, PlannerOutput
+from cocarry.planning.planner_parameters import TemplateParameters
+from cocarry.planning.primitive import Primitive
+from cocarry.planning.template_trajectory import TemplateTrajectory
+from cocarry.planning.velocity_filter import omega_from_rise_time
+
+P = Primitive
+
+
+class IntentionSource(Protocol):
+    """What the follower needs from an estimator of the partner's intention."""
+
+    estimate: IntentionEstimate
+
+    def reset(self) -> None: ...
+
+    def step(
+        self, velocity_local: tuple[float, float, float], force_local: tuple[float, float, float]
+    ) -> IntentionEstimate: ...
+
+
+def primitive_of(active: tuple[bool, bool, bool], velocity: tuple[float, float, float]) -> P:
+    """The primitive a set of active components reads as.
+
+    Walk + side (no primitive of the paper) reads as the larger of the two translations;
+    lateral + angular as Turn when the lateral motion is what the turn makes at the partner's
+    grasp, else as Side.
+    """
+    f, lat, ang = active
+    if f and lat:
+        lat = abs(velocity[1]) > abs(velocity[0])
+        f = not lat
+    if f:
+        return P.WALK_TURN if ang else P.WALK
+    if lat and ang:
+        return P.TURN if abs(velocity[1]) < 1.2 * abs(velocity[2]) else P.SIDE
+    if lat:
+        return P.SIDE
+    if ang:
+        return P.TURN
+    return P.STOP
+
+
+class AdaptiveFollower(Planner):
+    """Follows the estimated intention; see the module docstring and docs/control.md.
+
+    Args:
+        template: Saturation limits of V (the robot's); the defaults of V are not used.
+        follower: Thresholds, evidence, smoothing and the estimator's partner model.
+        period_s: Control period [s].
+        estimator: Another estimator of the intention with the same interface (the learned
+            baseline's); default: the Kalman filter of ``follower.estimator``.
+    """
+
+    name = "adaptive"
+
+    def __init__(
+        self,
+        template: TemplateParameters,
+        follower: AdaptiveFollowerParameters,
+        period_s: float,
+        estimator: IntentionSource | None = None,
+    ) -> None:
+        self.template_params = template
+        self.params = follower
+        self.period_s = period_s
+        self.estimator: IntentionSource = estimator or IntentionVelocityEstimator(
+            follower.estimator, period_s
+        )
+        self.trajectory = TemplateTrajectory(omega_from_rise_time(follower.rise_time_s), period_s)
+        self.active = [False, False, False]
+        self._evidence = [0.0, 0.0, 0.0]
+        self._rest_time = [0.0, 0.0, 0.0]
+        self.primitive = P.STOP
+        self.template = (0.0, 0.0, 0.0)
+        self._template_array = np.zeros(3)
+        self.estimate: IntentionEstimate = self.estimator.estimate
+
+    def start(self, time_s: float, sample: DesiredTrajectory) -> None:
+        self.trajectory.reset(sample)
+        self.estimator.reset()
+        self.active = [False, False, False]
+        self._evidence = [0.0, 0.0, 0.0]
+        self._rest_time = [0.0, 0.0, 0.0]
+        self.primitive = P.STOP
+        self.template = (0.0, 0.0, 0.0)
+        self._template_array = np.zeros(3)
+
+    def _update_activity(self, velocity: tuple[float, float, float]) -> None:
+        p = self.params
+        dt = self.period_s
+        for i in range(3):
+            speed = abs(velocity[i])
+            if not self.active[i]:
+                excess = speed / p.motion_velocity[i] - 1.0
+                # Evidence grows with how far past the threshold, and decays below it.
+                self._evidence[i] = max(0.0, self._evidence[i] + excess * dt)
+                if excess > 0.0 and self._evidence[i] >= p.evidence_s:
+                    self.active[i] = True
+                    self._rest_time[i] = 0.0
+            else:
+                self._rest_time[i] = self._rest_time[i] + dt if speed < p.rest_velocity[i] else 0.0
+                if self._rest_time[i] >= p.rest_evidence_s - 1e-12:
+                    self.active[i] = False
+                    self._evidence[i] = 0.0
+
+    def step(self, observation: PlannerObservation) -> PlannerOutput:
+        yaw = float(observation.position[3])
+        c, s = math.cos(yaw), math.sin(yaw)
+        vx, vy, _, w = observation.velocity.tolist()
+        fx, fy, _, tau = observation.force.tolist()
+        v_local = (c * vx + s * vy, -s * vx + c * vy, w)
+        f_local = (c * fx + s * fy, -s * fx + c * fy, tau)
+        est = self.estimator.step(v_local, f_local)
+        self.estimate = est
+        self._update_activity(est.velocity)
+        active = tuple(self.active)
+        velocity = est.velocity
+        f_on, lat_on, ang_on = active
+        if f_on and lat_on:
+            # Walk + side: keep the smaller translation only when it is a real part of it.
+            small, large = sorted((abs(velocity[0]), abs(velocity[1])))
+            if small < self.params.combined_ratio * large:
+                if abs(velocity[0]) >= abs(velocity[1]):
+                    lat_on = False
+                else:
+                    f_on = False
+        self.primitive = primitive_of(active, velocity)
+        if not (f_on or lat_on or ang_on):
+            template = (0.0, 0.0, 0.0)
+        else:
+            # Pull Xd onto the estimated intended pose X + e, in the local frame.
+            gain = self.params.position_gain
+            xd = self.trajectory.sample.position
+            px, py, _, pyaw = observation.position.tolist()
+            dx = px - float(xd[0])
+            dy = py - float(xd[1])
+            err = est.pose_error
+            corr = (
+                gain * (c * dx + s * dy + err[0]),
+                gain * (-s * dx + c * dy + err[1]),
+                gain * (_wrap(pyaw - float(xd[3])) + err[2]),
+            )
+            template = (
+                velocity[0] + corr[0] if f_on else 0.0,
+                velocity[1] + corr[1] if lat_on else 0.0,
+                velocity[2] + corr[2] if ang_on else 0.0,
+            )
+        self.template = self.template_params.saturate(template)
+        self._template_array = np.array(self.template)
+        sample = self.trajectory.step(self.template)
+        return PlannerOutput(sample, self.primitive, self._template_array)
+
+    def telemetry(self) -> dict[str, float | str]:
+        v = self.trajectory.velocity_local
+        e = self.estimate
+        return {
+            "primitive": str(self.primitive),
+            "V_frontal": self.template[0],
+            "V_lateral": self.template[1],
+            "V_angular": self.template[2],
+            "Vd_frontal": float(v[0]),
+            "Vd_lateral": float(v[1]),
+            "Vd_angular": float(v[2]),
+            "intent_v_frontal": e.velocity[0],
+            "intent_v_lateral": e.velocity[1],
+            "intent_v_angular": e.velocity[2],
+        }
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+__all__ = ["AdaptiveFollower", "IntentionSource", "primitive_of"]

@@ -1,0 +1,95 @@
+"""Parameters of the adaptive follower and of its intention-velocity estimator."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cocarry.errors import InvalidParameter
+from cocarry.parameters import Parameters, param
+
+
+@dataclass(frozen=True)
+class IntentionEstimatorParameters(Parameters):
+    """The partner model behind the Kalman filter of :class:`IntentionVelocityEstimator`.
+
+    The partner is assumed to pull its end of the object towards its intended pose through an
+    impedance (stiffness, damping); its intended velocity is a random walk. Nominal values are
+    the middle of the range of people the follower is meant for, not one person's.
+    """
+
+    partner_stiffness: float = param(
+        150.0, "N/m", "nominal partner arm stiffness, horizontal", gt=0.0, le=5e3
+    )
+    partner_damping: float = param(
+        60.0, "N.s/m", "nominal partner arm damping, horizontal", gt=0.0, le=5e3
+    )
+    partner_stiffness_yaw: float = param(
+        30.0, "N.m/rad", "nominal partner wrist stiffness about z", gt=0.0, le=500.0
+    )
+    partner_damping_yaw: float = param(
+        15.0, "N.m.s/rad", "nominal partner grip damping about z", gt=0.0, le=500.0
+    )
+    lever_m: float = param(
+        1.2, "m", "distance from the robot's hands X to the partner's grasp", gt=0.0, le=5.0
+    )
+    force_noise_n: float = param(
+        3.0, "N", "std of the force not explained by the impedance (noise, inertia)", gt=0.0
+    )
+    torque_noise_nm: float = param(
+        2.0, "N.m", "std of the torque not explained by the impedance", gt=0.0
+    )
+    intention_acceleration: float = param(
+        0.8, "m/s^2", "std of the intended linear acceleration (random walk)", gt=0.0, le=20.0
+    )
+    intention_angular_acceleration: float = param(
+        0.8, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
+    )
+
+
+@dataclass(frozen=True)
+class AdaptiveFollowerParameters(Parameters):
+    """Decision and trajectory of the adaptive follower (beyond the paper's III.C).
+
+    A component of the estimated intended velocity becomes active when its evidence (time
+    integral of how far it is past ``motion_velocity``) reaches ``evidence_s``; it becomes
+    inactive when the estimate stays below ``rest_velocity`` for ``rest_evidence_s``.
+    """
+
+    estimator: IntentionEstimatorParameters = param(
+        IntentionEstimatorParameters(), "-", "partner model of the Kalman filter"
+    )
+    motion_velocity: tuple[float, float, float] = param(
+        (0.05, 0.05, 0.08), "m/s, m/s, rad/s", "estimate that starts a component", gt=0.0, length=3
+    )
+    rest_velocity: tuple[float, float, float] = param(
+        (0.03, 0.03, 0.05), "m/s, m/s, rad/s", "estimate that ends a component", gt=0.0, length=3
+    )
+    evidence_s: float = param(
+        0.06, "s", "evidence (excess ratio x time) needed to start a component", ge=0.0, le=2.0
+    )
+    rest_evidence_s: float = param(
+        0.1, "s", "time below the rest threshold that ends a component", ge=0.0, le=2.0
+    )
+    rise_time_s: float = param(
+        0.25, "s", "10-90 % rise time of the smoothing (11) of V", gt=0.01, le=5.0
+    )
+    position_gain: float = param(
+        0.8, "1/s", "rate at which Xd is pulled onto the estimated intended pose", ge=0.0, le=20.0
+    )
+    combined_ratio: float = param(
+        0.5,
+        "-",
+        "walk + side: the smaller of the two translations is kept when above this fraction "
+        "of the larger (a combined primitive); below, it is dropped",
+        ge=0.0,
+        le=1.0,
+    )
+
+    def validate(self) -> None:
+        for i, axis in enumerate(("frontal", "lateral", "angular")):
+            if self.rest_velocity[i] >= self.motion_velocity[i]:
+                raise InvalidParameter(
+                    f"rest_velocity[{i}]",
+                    self.rest_velocity[i],
+                    f"< motion_velocity[{i}] = {self.motion_velocity[i]} ({axis} hysteresis)",
+                )

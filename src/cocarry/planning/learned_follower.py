@@ -1,0 +1,34 @@
+"""The learned baseline: the adaptive follower's decision on a regressed intention."""
+
+from __future__ import annotations
+
+from cocarry.planning.adaptive_follower import AdaptiveFollower
+from cocarry.planning.intention_regressor import IntentionRegressor, RegressorModel
+from cocarry.planning.learned_parameters import LearnedFollowerParameters
+from cocarry.planning.planner_parameters import TemplateParameters
+
+
+class LearnedFollower(AdaptiveFollower):
+    """Plays the intended velocity that a model trained on the population regresses from a
+    window of F and dX (what behaviour-cloned force-to-velocity policies do).
+
+    The decision (activity by evidence, primitive, smoothing) is the adaptive follower's, so
+    the two differ only in how the intention is estimated. No intended pose is regressed, so
+    Xd is not pulled onto one.
+
+    Args:
+        template: Saturation limits of V.
+        follower: The model file and the decision's parameters.
+        period_s: Control period [s].
+    """
+
+    name = "learned"
+
+    def __init__(
+        self, template: TemplateParameters, follower: LearnedFollowerParameters, period_s: float
+    ) -> None:
+        model = RegressorModel.load(follower.model or None)
+        super().__init__(template, follower.decision, period_s, IntentionRegressor(model))
+
+
+__all__ = ["LearnedFollower"]

@@ -1,0 +1,1 @@
+"""Trained models shipped with cocarry (JSON arrays, no pickle)."""

@@ -17,6 +17,7 @@ from typing import Protocol
 import numpy as np
 
 from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
+from cocarry.planning.component_gate import ComponentGate
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.intention_velocity_estimator import (
     IntentionEstimate,
@@ -74,6 +75,9 @@ class AdaptiveFollower(Planner):
         period_s: Control period [s].
         estimator: Another estimator of the intention with the same interface (the learned
             baseline's); default: the Kalman filter of ``follower.estimator``.
+        belief_estimator: The estimator whose output gives the believed primitive; default:
+            ``estimator`` when one is given, else the Kalman filter of
+            ``follower.belief_estimator``.
     """
 
     name = "adaptive"
@@ -84,6 +88,7 @@ class AdaptiveFollower(Planner):
         follower: AdaptiveFollowerParameters,
         period_s: float,
         estimator: IntentionSource | None = None,
+        belief_estimator: IntentionSource | None = None,
     ) -> None:
         self.template_params = template
         self.params = follower
@@ -91,10 +96,29 @@ class AdaptiveFollower(Planner):
         self.estimator: IntentionSource = estimator or IntentionVelocityEstimator(
             follower.estimator, period_s
         )
+        if belief_estimator is None:
+            belief_estimator = (
+                self.estimator
+                if estimator is not None
+                else IntentionVelocityEstimator(follower.belief_estimator, period_s)
+            )
+        self.belief_estimator: IntentionSource = belief_estimator
         self.trajectory = TemplateTrajectory(omega_from_rise_time(follower.rise_time_s), period_s)
-        self.active = [False, False, False]
-        self._evidence = [0.0, 0.0, 0.0]
-        self._rest_time = [0.0, 0.0, 0.0]
+        p = follower
+        dt = period_s
+        #: Which components the robot plays (on the estimate).
+        self.motion_gate = ComponentGate(
+            p.motion_velocity, p.rest_velocity, p.evidence_s, p.rest_evidence_s, dt
+        )
+        #: Which components the robot believes the partner intends (on the anticipated
+        #: estimate): the reported primitive.
+        self.belief_gate = ComponentGate(
+            p.motion_velocity, p.rest_velocity, p.evidence_s, p.rest_evidence_s, dt
+        )
+        self._rate = -math.expm1(-dt / p.trend_smoothing_s)
+        self._trend = [0.0, 0.0, 0.0]
+        self._last_velocity = (0.0, 0.0, 0.0)
+        self.anticipated = (0.0, 0.0, 0.0)
         self.primitive = P.STOP
         self.template = (0.0, 0.0, 0.0)
         self._template_array = np.zeros(3)
@@ -103,30 +127,16 @@ class AdaptiveFollower(Planner):
     def start(self, time_s: float, sample: DesiredTrajectory) -> None:
         self.trajectory.reset(sample)
         self.estimator.reset()
-        self.active = [False, False, False]
-        self._evidence = [0.0, 0.0, 0.0]
-        self._rest_time = [0.0, 0.0, 0.0]
+        if self.belief_estimator is not self.estimator:
+            self.belief_estimator.reset()
+        self.motion_gate.reset()
+        self.belief_gate.reset()
+        self._trend = [0.0, 0.0, 0.0]
+        self._last_velocity = (0.0, 0.0, 0.0)
+        self.anticipated = (0.0, 0.0, 0.0)
         self.primitive = P.STOP
         self.template = (0.0, 0.0, 0.0)
         self._template_array = np.zeros(3)
-
-    def _update_activity(self, velocity: tuple[float, float, float]) -> None:
-        p = self.params
-        dt = self.period_s
-        for i in range(3):
-            speed = abs(velocity[i])
-            if not self.active[i]:
-                excess = speed / p.motion_velocity[i] - 1.0
-                # Evidence grows with how far past the threshold, and decays below it.
-                self._evidence[i] = max(0.0, self._evidence[i] + excess * dt)
-                if excess > 0.0 and self._evidence[i] >= p.evidence_s:
-                    self.active[i] = True
-                    self._rest_time[i] = 0.0
-            else:
-                self._rest_time[i] = self._rest_time[i] + dt if speed < p.rest_velocity[i] else 0.0
-                if self._rest_time[i] >= p.rest_evidence_s - 1e-12:
-                    self.active[i] = False
-                    self._evidence[i] = 0.0
 
     def step(self, observation: PlannerObservation) -> PlannerOutput:
         yaw = float(observation.position[3])
@@ -137,10 +147,23 @@ class AdaptiveFollower(Planner):
         f_local = (c * fx + s * fy, -s * fx + c * fy, tau)
         est = self.estimator.step(v_local, f_local)
         self.estimate = est
-        self._update_activity(est.velocity)
-        active = tuple(self.active)
         velocity = est.velocity
-        f_on, lat_on, ang_on = active
+        if self.belief_estimator is self.estimator:
+            seen = velocity
+        else:
+            seen = self.belief_estimator.step(v_local, f_local).velocity
+        # Anticipation: the estimate extrapolated by its smoothed trend, for the belief only.
+        ahead = self.params.anticipation_s
+        anticipated = []
+        for i in range(3):
+            slope = (seen[i] - self._last_velocity[i]) / self.period_s
+            self._trend[i] += self._rate * (slope - self._trend[i])
+            anticipated.append(seen[i] + ahead * self._trend[i])
+        self._last_velocity = seen
+        self.anticipated = (anticipated[0], anticipated[1], anticipated[2])
+        believed = self.belief_gate.step(self.anticipated)
+        self.primitive = primitive_of(believed, self.anticipated)
+        f_on, lat_on, ang_on = self.motion_gate.step(velocity)
         if f_on and lat_on:
             # Walk + side: keep the smaller translation only when it is a real part of it.
             small, large = sorted((abs(velocity[0]), abs(velocity[1])))
@@ -149,7 +172,6 @@ class AdaptiveFollower(Planner):
                     lat_on = False
                 else:
                     f_on = False
-        self.primitive = primitive_of(active, velocity)
         if not (f_on or lat_on or ang_on):
             template = (0.0, 0.0, 0.0)
         else:

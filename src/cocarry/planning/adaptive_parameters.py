@@ -29,6 +29,13 @@ class IntentionEstimatorParameters(Parameters):
     partner_damping_yaw: float = param(
         15.0, "N.m.s/rad", "nominal partner grip damping about z", gt=0.0, le=500.0
     )
+    partner_delay_s: float = param(
+        0.0,
+        "s",
+        "nominal partner reaction delay: its spring acts on the pose it saw that long ago",
+        ge=0.0,
+        le=1.0,
+    )
     lever_m: float = param(
         1.2, "m", "distance from the robot's hands X to the partner's grasp", gt=0.0, le=5.0
     )
@@ -56,7 +63,12 @@ class AdaptiveFollowerParameters(Parameters):
     """
 
     estimator: IntentionEstimatorParameters = param(
-        IntentionEstimatorParameters(), "-", "partner model of the Kalman filter"
+        IntentionEstimatorParameters(), "-", "partner model of the filter whose estimate is played"
+    )
+    belief_estimator: IntentionEstimatorParameters = param(
+        IntentionEstimatorParameters(partner_delay_s=0.15),
+        "-",
+        "partner model of the filter whose estimate gives the believed primitive",
     )
     motion_velocity: tuple[float, float, float] = param(
         (0.05, 0.05, 0.08), "m/s, m/s, rad/s", "estimate that starts a component", gt=0.0, length=3
@@ -69,6 +81,16 @@ class AdaptiveFollowerParameters(Parameters):
     )
     rest_evidence_s: float = param(
         0.1, "s", "time below the rest threshold that ends a component", ge=0.0, le=2.0
+    )
+    anticipation_s: float = param(
+        0.0,
+        "s",
+        "the believed primitive reads the estimate extrapolated this far by its trend",
+        ge=0.0,
+        le=2.0,
+    )
+    trend_smoothing_s: float = param(
+        0.1, "s", "time constant of the smoothing of the estimate's trend", gt=0.0, le=2.0
     )
     rise_time_s: float = param(
         0.25, "s", "10-90 % rise time of the smoothing (11) of V", gt=0.01, le=5.0

@@ -6,8 +6,9 @@ Model (docs/control.md, "Adaptive follower"), per channel c in {frontal, grasp-l
   velocity;
 - dynamics ``de/dt = v - u`` (u the measured velocity of that channel), ``dv/dt = w`` with
   ``w`` white, of std ``intention_acceleration`` (a random walk of the intended velocity);
-- measurement ``y = k e + b (v - u) + n``: the partner's pull through its nominal impedance
-  (k, b), n white of std ``force_noise_n``.
+- measurement ``y = k (e + d u) + b (v - u) + n``: the partner's pull through its nominal
+  impedance (k, b), its spring acting on the pose it perceived a reaction delay d ago
+  (``p(t - d) ~ p(t) - d u``), n white of std ``force_noise_n``.
 
 The partner's wrench is read from the robot's: quasi-statically the two balance, so the
 partner's frontal and lateral force are ``-F``, and its torque about its grasp, ``L`` ahead
@@ -27,8 +28,11 @@ from cocarry.planning.adaptive_parameters import IntentionEstimatorParameters
 class _ScalarImpedanceKalman:
     """The two-state filter of one channel, on plain floats (it runs at control rate)."""
 
-    def __init__(self, stiffness: float, damping: float, noise: float, accel: float, dt: float):
+    def __init__(
+        self, stiffness: float, damping: float, delay: float, noise: float, accel: float, dt: float
+    ):
         self.k, self.b, self.dt = stiffness, damping, dt
+        self.kd = stiffness * delay
         self.r = noise * noise
         q = accel * accel
         # Q of a white acceleration over one period, on (e, v).
@@ -49,9 +53,9 @@ class _ScalarImpedanceKalman:
         p00 = self.p00 + 2.0 * dt * self.p01 + dt * dt * self.p11 + self.q00
         p01 = self.p01 + dt * self.p11 + self.q01
         p11 = self.p11 + self.q11
-        # Update with y = k e + b (v - u).
+        # Update with y - k d u = k e + b (v - u).
         k, b = self.k, self.b
-        innovation = y - (k * e + b * (v - u))
+        innovation = y - self.kd * u - (k * e + b * (v - u))
         ph0 = p00 * k + p01 * b
         ph1 = p01 * k + p11 * b
         s = k * ph0 + b * ph1 + self.r
@@ -95,16 +99,17 @@ class IntentionVelocityEstimator:
         self.params = p
         self.period_s = period_s
         self._frontal = _ScalarImpedanceKalman(
-            p.partner_stiffness, p.partner_damping, p.force_noise_n, p.intention_acceleration,
-            period_s,
+            p.partner_stiffness, p.partner_damping, p.partner_delay_s, p.force_noise_n,
+            p.intention_acceleration, period_s,
         )  # fmt: skip
         self._grasp_lateral = _ScalarImpedanceKalman(
-            p.partner_stiffness, p.partner_damping, p.force_noise_n, p.intention_acceleration,
-            period_s,
+            p.partner_stiffness, p.partner_damping, p.partner_delay_s, p.force_noise_n,
+            p.intention_acceleration, period_s,
         )  # fmt: skip
         self._yaw = _ScalarImpedanceKalman(
             p.partner_stiffness_yaw,
             p.partner_damping_yaw,
+            p.partner_delay_s,
             p.torque_noise_nm,
             p.intention_angular_acceleration,
             period_s,

@@ -73,6 +73,7 @@ class AdaptiveFollower(Planner):
         template: Saturation limits of V (the robot's); the defaults of V are not used.
         follower: Thresholds, evidence, smoothing and the estimator's partner model.
         period_s: Control period [s].
+        lever_m: Distance from X to the partner's grasp [m] (the carried object's length).
         estimator: Another estimator of the intention with the same interface (the learned
             baseline's); default: the Kalman filter of ``follower.estimator``.
         belief_estimator: The estimator whose output gives the believed primitive; default:
@@ -87,6 +88,7 @@ class AdaptiveFollower(Planner):
         template: TemplateParameters,
         follower: AdaptiveFollowerParameters,
         period_s: float,
+        lever_m: float,
         estimator: IntentionSource | None = None,
         belief_estimator: IntentionSource | None = None,
     ) -> None:
@@ -94,13 +96,13 @@ class AdaptiveFollower(Planner):
         self.params = follower
         self.period_s = period_s
         self.estimator: IntentionSource = estimator or IntentionVelocityEstimator(
-            follower.estimator, period_s
+            follower.estimator, period_s, lever_m
         )
         if belief_estimator is None:
             belief_estimator = (
                 self.estimator
                 if estimator is not None
-                else IntentionVelocityEstimator(follower.belief_estimator, period_s)
+                else IntentionVelocityEstimator(follower.belief_estimator, period_s, lever_m)
             )
         self.belief_estimator: IntentionSource = belief_estimator
         self.trajectory = TemplateTrajectory(omega_from_rise_time(follower.rise_time_s), period_s)
@@ -123,6 +125,9 @@ class AdaptiveFollower(Planner):
         self.template = (0.0, 0.0, 0.0)
         self._template_array = np.zeros(3)
         self.estimate: IntentionEstimate = self.estimator.estimate
+        self.lever_m = lever_m
+        #: What the estimators were given at the last step: (dX, F), local frame.
+        self.last_input = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
     def start(self, time_s: float, sample: DesiredTrajectory) -> None:
         self.trajectory.reset(sample)
@@ -145,6 +150,7 @@ class AdaptiveFollower(Planner):
         fx, fy, _, tau = observation.force.tolist()
         v_local = (c * vx + s * vy, -s * vx + c * vy, w)
         f_local = (c * fx + s * fy, -s * fx + c * fy, tau)
+        self.last_input = (v_local, f_local)
         est = self.estimator.step(v_local, f_local)
         self.estimate = est
         velocity = est.velocity

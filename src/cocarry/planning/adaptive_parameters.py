@@ -36,20 +36,17 @@ class IntentionEstimatorParameters(Parameters):
         ge=0.0,
         le=1.0,
     )
-    lever_m: float = param(
-        1.2, "m", "distance from the robot's hands X to the partner's grasp", gt=0.0, le=5.0
-    )
     force_noise_n: float = param(
-        3.0, "N", "std of the force not explained by the impedance (noise, inertia)", gt=0.0
+        10.0, "N", "std of the force not explained by the impedance (noise, inertia)", gt=0.0
     )
     torque_noise_nm: float = param(
-        2.0, "N.m", "std of the torque not explained by the impedance", gt=0.0
+        6.0, "N.m", "std of the torque not explained by the impedance", gt=0.0
     )
     intention_acceleration: float = param(
-        0.8, "m/s^2", "std of the intended linear acceleration (random walk)", gt=0.0, le=20.0
+        0.3, "m/s^2", "std of the intended linear acceleration (random walk)", gt=0.0, le=20.0
     )
     intention_angular_acceleration: float = param(
-        0.8, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
+        0.3, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
     )
 
 
@@ -93,7 +90,7 @@ class AdaptiveFollowerParameters(Parameters):
         0.1, "s", "time constant of the smoothing of the estimate's trend", gt=0.0, le=2.0
     )
     rise_time_s: float = param(
-        0.25, "s", "10-90 % rise time of the smoothing (11) of V", gt=0.01, le=5.0
+        0.5, "s", "10-90 % rise time of the smoothing (11) of V", gt=0.01, le=5.0
     )
     position_gain: float = param(
         0.8, "1/s", "rate at which Xd is pulled onto the estimated intended pose", ge=0.0, le=20.0

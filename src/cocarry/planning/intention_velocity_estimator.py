@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from cocarry.errors import InvalidParameter
 from cocarry.planning.adaptive_parameters import IntentionEstimatorParameters
 
 
@@ -92,12 +93,19 @@ class IntentionVelocityEstimator:
     Args:
         params: The nominal partner model.
         period_s: Control period [s].
+        lever_m: Distance from X to the partner's grasp [m]: the carried object's length
+            between the two grasps, which the robot holding it knows.
     """
 
-    def __init__(self, params: IntentionEstimatorParameters, period_s: float) -> None:
+    def __init__(
+        self, params: IntentionEstimatorParameters, period_s: float, lever_m: float
+    ) -> None:
+        if not (lever_m > 0.0 and math.isfinite(lever_m)):
+            raise InvalidParameter("lever_m", lever_m, "a finite distance > 0 in [m]")
         p = params
         self.params = p
         self.period_s = period_s
+        self.lever_m = lever_m
         self._frontal = _ScalarImpedanceKalman(
             p.partner_stiffness, p.partner_damping, p.partner_delay_s, p.force_noise_n,
             p.intention_acceleration, period_s,
@@ -132,7 +140,7 @@ class IntentionVelocityEstimator:
             velocity_local: dX as (frontal, lateral, angular) [m/s, m/s, rad/s].
             force_local: The robot's measured F as (frontal, lateral, torque) [N, N, N.m].
         """
-        lever = self.params.lever_m
+        lever = self.lever_m
         vf, vl, w = velocity_local
         ff, fl, tau = force_local
         self._frontal.step(vf, -ff)

@@ -20,15 +20,21 @@ class LearnedFollower(AdaptiveFollower):
         template: Saturation limits of V.
         follower: The model file and the decision's parameters.
         period_s: Control period [s].
+        lever_m: Distance from X to the partner's grasp [m] (not used by the regressor).
     """
 
     name = "learned"
 
     def __init__(
-        self, template: TemplateParameters, follower: LearnedFollowerParameters, period_s: float
+        self,
+        template: TemplateParameters,
+        follower: LearnedFollowerParameters,
+        period_s: float,
+        lever_m: float,
     ) -> None:
         model = RegressorModel.load(follower.model or None)
-        super().__init__(template, follower.decision, period_s, IntentionRegressor(model))
+        regressor = IntentionRegressor(model)
+        super().__init__(template, follower.decision, period_s, lever_m, regressor)
 
 
 __all__ = ["LearnedFollower"]

@@ -49,9 +49,9 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     if kind == "passive":
         return PassiveFollower()
     if kind == "adaptive":
-        return AdaptiveFollower(p.template, p.adaptive, period)
+        return AdaptiveFollower(p.template, p.adaptive, period, scenario.table.length_m)
     if kind == "learned":
-        return LearnedFollower(p.template, p.learned, period)
+        return LearnedFollower(p.template, p.learned, period, scenario.table.length_m)
     if kind == "oracle":
         if intention is None:
             raise ValueError("the oracle follower needs the partner's intention")

@@ -30,7 +30,7 @@ class IntentionEstimatorParameters(Parameters):
         15.0, "N.m.s/rad", "nominal partner grip damping about z", gt=0.0, le=500.0
     )
     partner_delay_s: float = param(
-        0.0,
+        0.25,
         "s",
         "nominal partner reaction delay: its spring acts on the pose it saw that long ago",
         ge=0.0,
@@ -63,7 +63,7 @@ class AdaptiveFollowerParameters(Parameters):
         IntentionEstimatorParameters(), "-", "partner model of the filter whose estimate is played"
     )
     belief_estimator: IntentionEstimatorParameters = param(
-        IntentionEstimatorParameters(partner_delay_s=0.15),
+        IntentionEstimatorParameters(),
         "-",
         "partner model of the filter whose estimate gives the believed primitive",
     )

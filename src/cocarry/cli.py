@@ -82,7 +82,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         args.out if args.out is not None else Path("runs") / f"compare_{Path(args.scenario).stem}"
     )
     summaries = {}
-    for follower in ("passive", "proactive", "oracle"):
+    for follower in ("passive", "proactive", "adaptive", "learned", "oracle"):
         result = run_scenario(
             args.scenario,
             seed=args.seed,
@@ -96,7 +96,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
     print(f"{args.scenario}, seed {summaries['proactive']['seed']}, backend {args.backend}")
     print("(forces over the phase where the robot follows)")
     print(comparison_table(summaries))
-    report = {"summaries": summaries, "gap_closed": gap_closed(summaries)}
+    gaps = {f: gap_closed(summaries, f) for f in ("proactive", "adaptive", "learned")}
+    report = {"summaries": summaries, "gap_closed": gaps}
     (base / "compare.json").write_text(json.dumps(report, indent=2) + "\n")
     print(f"outputs in {base}/")
     return 0
@@ -209,7 +210,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_run.set_defaults(func=cmd_run)
 
     p_cmp = sub.add_parser(
-        "compare", help="passive vs proactive vs oracle on one scenario and seed"
+        "compare",
+        help="passive, proactive (the paper's), adaptive, learned and oracle followers on one "
+        "scenario and seed",
     )
     common(p_cmp)
     p_cmp.set_defaults(func=cmd_compare)

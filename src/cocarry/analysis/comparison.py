@@ -1,10 +1,10 @@
-"""Passive, proactive and oracle followers on the same scenario and seed."""
+"""The followers (passive, proactive, adaptive, learned, oracle) on one scenario and seed."""
 
 from __future__ import annotations
 
 from typing import Any
 
-FOLLOWER_ORDER = ("passive", "proactive", "oracle")
+FOLLOWER_ORDER = ("passive", "proactive", "adaptive", "learned", "oracle")
 
 ROWS = (
     ("success", "success", "{}"),
@@ -22,13 +22,13 @@ ROWS = (
 )
 
 
-def gap_closed(summaries: dict[str, dict[str, Any]]) -> float | None:
-    """Fraction of the passive-to-oracle gap in follower RMS frontal force that proactive closes:
-    (F_passive - F_proactive) / (F_passive - F_oracle)."""
+def gap_closed(summaries: dict[str, dict[str, Any]], follower: str = "proactive") -> float | None:
+    """Fraction of the passive-to-oracle gap in follower RMS frontal force that ``follower``
+    closes: (F_passive - F_follower) / (F_passive - F_oracle)."""
     key = "robot_force_frontal_rms_N"
     try:
         passive = summaries["passive"][key]
-        proactive = summaries["proactive"][key]
+        proactive = summaries[follower][key]
         oracle = summaries["oracle"][key]
     except KeyError:
         return None
@@ -48,10 +48,13 @@ def comparison_table(summaries: dict[str, dict[str, Any]]) -> str:
             value = summaries[n].get(key)
             cells.append(("-" if value is None else fmt.format(value)).rjust(12))
         lines.append(label.ljust(width) + "".join(cells))
-    gap = gap_closed(summaries)
     lines.append("")
-    lines.append(
-        "passive-to-oracle force gap closed by proactive: "
-        + ("-" if gap is None else f"{100.0 * gap:.1f} %")
-    )
+    for follower in ("proactive", "adaptive", "learned"):
+        if follower not in summaries:
+            continue
+        gap = gap_closed(summaries, follower)
+        lines.append(
+            f"passive-to-oracle force gap closed by {follower}: "
+            + ("-" if gap is None else f"{100.0 * gap:.1f} %")
+        )
     return "\n".join(lines)

@@ -96,7 +96,7 @@ class AdaptiveFollowerParameters(Parameters):
         0.8, "1/s", "rate at which Xd is pulled onto the estimated intended pose", ge=0.0, le=20.0
     )
     combined_ratio: float = param(
-        0.5,
+        0.2,
         "-",
         "walk + side: the smaller of the two translations is kept when above this fraction "
         "of the larger (a combined primitive); below, it is dropped",

@@ -27,6 +27,7 @@ from cocarry.scenario.scenario import FOLLOWERS, Scenario
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_manager import RoleManager
+from cocarry.sensing.gait_force_filter import GaitForceFilter
 from cocarry.simulation.human.intention_script import IntentionScript
 
 
@@ -78,7 +79,10 @@ def build_controller(
         else:
             planners[Role.LEADER] = JoystickLeader(p.template, p.leader, period)
     roles = RoleManager(planners, Role(scenario.roles.initial))
-    return CarryController(scenario.control, roles, initial_pose(scenario))
+    controller = CarryController(scenario.control, roles, initial_pose(scenario))
+    if p.gait_force.enabled:
+        controller.cue_filter = GaitForceFilter(p.gait_force, period)
+    return controller
 
 
 def build_leader_device(

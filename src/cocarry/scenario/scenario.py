@@ -17,6 +17,7 @@ from cocarry.planning.planner_parameters import (
 )
 from cocarry.planning.sequence_planner import SequenceStep
 from cocarry.scheme.control_parameters import ControlParameters
+from cocarry.sensing.gait_force_parameters import GaitForceParameters
 from cocarry.simulation.dyad.robot_parameters import RobotParameters
 from cocarry.simulation.dyad.table_body import TableParameters
 from cocarry.simulation.human.human_parameters import HumanParameters
@@ -56,6 +57,9 @@ class PlannerSetup(Parameters):
     )
     learned: LearnedFollowerParameters = param(
         LearnedFollowerParameters(), "-", "the learned follower (regressed intention)"
+    )
+    gait_force: GaitForceParameters = param(
+        GaitForceParameters(), "-", "notches at the step frequencies on the F planners read"
     )
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -46,6 +47,12 @@ class ControllerOutput:
     sensor_fault: bool
 
 
+class CueFilter(Protocol):
+    """Conditions the measured wrench (fx, fy, fz, tau_z) a planner reads, once per tick."""
+
+    def step(self, wrench: Vector) -> Vector: ...
+
+
 class CarryController:
     """Start-up mass estimation, role manager and admittance law, wired once.
 
@@ -72,6 +79,9 @@ class CarryController:
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
         self.law.reset(pose)
+        #: Optional conditioning of F before the planner reads it (e.g. the gait's own
+        #: dynamics removed, cocarry.sensing); the law always uses the raw F. None: raw.
+        self.cue_filter: CueFilter | None = None
 
     @property
     def desired(self) -> DesiredTrajectory:
@@ -140,7 +150,8 @@ class CarryController:
         self.roles.on_joystick(joystick, time_s, self._desired)
         planner = self.roles.planner
         s = self.law.state
-        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        cue_force = force if self.cue_filter is None else self.cue_filter.step(force)
+        observation = PlannerObservation(time_s, s.position, s.velocity, cue_force, joystick)
         planned = planner.step(observation)
         self._desired = planned.trajectory
         d = planned.trajectory

@@ -1,0 +1,6 @@
+"""Conditioning of the measured wrench before a planner reads its cues (beyond the paper)."""
+
+from cocarry.sensing.gait_force_filter import GaitForceFilter
+from cocarry.sensing.gait_force_parameters import GaitForceParameters
+
+__all__ = ["GaitForceFilter", "GaitForceParameters"]

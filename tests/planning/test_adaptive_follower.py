@@ -1,0 +1,98 @@
+"""The adaptive follower on the paper follower's measured failure cases (issue 10)."""
+
+import numpy as np
+import pytest
+
+from cocarry.analysis import summarize
+from cocarry.planning.adaptive_follower import primitive_of
+from cocarry.planning.primitive import Primitive
+from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
+from planning.failure_cases import FAILURE_CASES
+
+
+def _run(scenario, follower, seed=None):
+    sim = DyadSimulator(scenario, seed=seed, follower=follower)
+    sim.run()
+    frame = sim.frame()
+    return frame, summarize(frame, scenario.control.period_s)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    out = {}
+    for name, build in FAILURE_CASES.items():
+        scenario = build()
+        out[name] = {f: _run(scenario, f) for f in ("adaptive", "passive")}
+    return out
+
+
+@pytest.mark.parametrize("name", list(FAILURE_CASES))
+def test_adaptive_succeeds_with_less_force_than_passive(runs, name):
+    (_, adaptive), (_, passive) = runs[name]["adaptive"], runs[name]["passive"]
+    assert adaptive["success"], adaptive
+    assert adaptive["collisions"] == 0
+    assert adaptive["robot_force_frontal_rms_N"] < 0.5 * passive["robot_force_frontal_rms_N"]
+
+
+def test_short_stop_and_go_the_robot_stops_in_the_stops(runs):
+    frame, _ = runs["short_stop_and_go"]["adaptive"]
+    rows = frame[frame["running"] > 0]
+    truth = rows["intention"].astype(str).to_numpy()
+    speed = np.abs(rows["v_frontal"].to_numpy())
+    t = rows["t"].to_numpy()
+    # The second half of every stop (after the partner's 0.5 s ramp): the object is slow.
+    starts = np.flatnonzero((truth[1:] == "stop") & (truth[:-1] == "walk")) + 1
+    assert len(starts) == 5
+    for s in starts:
+        window = (t >= t[s] + 0.6) & (t < t[s] + 1.0)
+        assert speed[window].max() < 0.1, t[s]
+
+
+def test_slow_noisy_partner_after_the_stop_no_alternation(runs):
+    frame, _ = runs["slow_noisy_stop"]["adaptive"]
+    rows = frame[frame["running"] > 0]
+    t = rows["t"].to_numpy()
+    settled = t > 3.0 + 6.0 + 1.5  # 1.5 s after the partner stops
+    primitives = rows["primitive"].astype(str).to_numpy()[settled]
+    assert set(primitives) == {"stop"}
+    assert np.abs(rows["v_frontal"].to_numpy()[settled]).max() < 0.05
+
+
+def test_slow_partners_are_followed_at_their_own_speed(runs):
+    for name, speed, axis in (
+        ("slow_hesitant", 0.1, "Vd_frontal"),
+        ("slow_side_step", 0.1, "dX"),
+    ):
+        frame, summary = runs[name]["adaptive"]
+        assert summary["recognition_accuracy"] > 0.6, name
+    frame, _ = runs["slow_hesitant"]["adaptive"]
+    rows = frame[(frame["t"] > 5.0) & (frame["t"] < 7.0)]
+    # Mid-walk at 0.1 m/s: the robot plays about that speed, not a 0.3 m/s default.
+    assert rows["vd_frontal"].mean() == pytest.approx(0.1, abs=0.03)
+
+
+def test_diagonal_motion_is_followed_without_turning_the_table(runs):
+    frame, _ = runs["diagonal"]["adaptive"]
+    assert np.abs(frame["X_yaw"].to_numpy()).max() < np.radians(10.0)
+
+
+def test_same_seed_same_log():
+    scenario = FAILURE_CASES["slow_noisy_stop"]()
+    a, _ = _run(scenario, "adaptive", seed=7)
+    b, _ = _run(scenario, "adaptive", seed=7)
+    assert a.equals(b)
+
+
+@pytest.mark.parametrize(
+    ("active", "velocity", "expected"),
+    [
+        ((False, False, False), (0.0, 0.0, 0.0), Primitive.STOP),
+        ((True, False, False), (0.3, 0.0, 0.0), Primitive.WALK),
+        ((True, True, False), (0.3, 0.1, 0.0), Primitive.WALK),
+        ((True, True, False), (0.1, 0.2, 0.0), Primitive.SIDE),
+        ((False, True, True), (0.0, 0.05, 0.3), Primitive.TURN),
+        ((True, False, True), (0.3, 0.0, 0.2), Primitive.WALK_TURN),
+    ],
+)
+def test_primitive_of_the_active_components(active, velocity, expected):
+    assert primitive_of(active, velocity) == expected

@@ -59,11 +59,8 @@ def test_slow_noisy_partner_after_the_stop_no_alternation(runs):
 
 
 def test_slow_partners_are_followed_at_their_own_speed(runs):
-    for name, speed, axis in (
-        ("slow_hesitant", 0.1, "Vd_frontal"),
-        ("slow_side_step", 0.1, "dX"),
-    ):
-        frame, summary = runs[name]["adaptive"]
+    for name in ("slow_hesitant", "slow_side_step"):
+        _, summary = runs[name]["adaptive"]
         assert summary["recognition_accuracy"] > 0.6, name
     frame, _ = runs["slow_hesitant"]["adaptive"]
     rows = frame[(frame["t"] > 5.0) & (frame["t"] < 7.0)]

@@ -148,12 +148,11 @@ def main(argv: list[str] | None = None) -> int:
         "trained_on": f"default population, train split, episodes 0-{args.episodes - 1}, "
         f"seed {args.seed}, followers {', '.join(COLLECT_FOLLOWERS)}",
         "kind": args.model,
-        "samples": int(len(features)),
+        "samples": len(features),
         "validation_rmse": [float(v) for v in rmse],
         "command": "uv run --extra learn python -m cocarry.planning.train_learned "
         + " ".join(sys.argv[1:] if argv is None else argv),
     }
-    text = json.dumps(model, separators=(",", ":"))
     # Six significant digits are plenty for a model of this size and keep the file small.
     text = _round_floats(model)
     args.out.write_text(text + "\n")

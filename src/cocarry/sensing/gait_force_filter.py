@@ -47,9 +47,7 @@ class GaitForceFilter:
                     "harmonics", list(params.harmonics), f"frequencies below {0.5 * rate} Hz"
                 )
             b, a = iirnotch(f, params.quality, fs=rate)
-            self._sections.append(
-                (float(b[0]), float(b[1]), float(b[2]), float(a[1]), float(a[2]))
-            )
+            self._sections.append((float(b[0]), float(b[1]), float(b[2]), float(a[1]), float(a[2])))
         # Direct form II transposed state per section and channel: (z1, z2).
         self._state: list[list[list[float]]] = []
         self._started = False
@@ -57,7 +55,7 @@ class GaitForceFilter:
     def reset(self, wrench: Sequence[float]) -> None:
         """Start in steady state on ``wrench`` (a notch passes a constant unchanged)."""
         self._state = []
-        for b0, b1, b2, a1, a2 in self._sections:
+        for _b0, b1, b2, a1, a2 in self._sections:
             per_channel = []
             for i in _CHANNELS:
                 x = float(wrench[i])

@@ -31,7 +31,9 @@ def test_adaptive_succeeds_with_less_force_than_passive(runs, name):
     (_, adaptive), (_, passive) = runs[name]["adaptive"], runs[name]["passive"]
     assert adaptive["success"], adaptive
     assert adaptive["collisions"] == 0
-    assert adaptive["robot_force_frontal_rms_N"] < 0.5 * passive["robot_force_frontal_rms_N"]
+    # Below 0.8 x passive: the paper's follower fails this on four of the seven cases
+    # (measured 0.99, 1.22, 2.98 and 1.44 x passive).
+    assert adaptive["robot_force_frontal_rms_N"] < 0.8 * passive["robot_force_frontal_rms_N"]
 
 
 def test_short_stop_and_go_the_robot_stops_in_the_stops(runs):

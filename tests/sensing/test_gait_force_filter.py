@@ -14,14 +14,15 @@ DT = 0.005
 ON = GaitForceParameters(enabled=True, step_period_s=0.8)
 
 
-def _gain(frequency_hz, channel=0):
+def _gain(frequency_hz, channel=0, signal="force"):
     f = GaitForceFilter(ON, DT)
     t = np.arange(0.0, 30.0, DT)
     out = []
     for ti in t:
-        wrench = np.zeros(4)
-        wrench[channel] = math.sin(2 * math.pi * frequency_hz * ti)
-        out.append(f.step(wrench)[channel])
+        x = np.zeros(4)
+        x[channel] = math.sin(2 * math.pi * frequency_hz * ti)
+        force, velocity = f.step(x, np.zeros(4)) if signal == "force" else f.step(np.zeros(4), x)
+        out.append((force if signal == "force" else velocity)[channel])
     return np.abs(np.array(out)[-int(5.0 / DT) :]).max()
 
 
@@ -30,6 +31,8 @@ def test_the_gait_frequencies_are_removed(frequency):
     assert _gain(frequency) < 0.01
     assert _gain(frequency, channel=1) < 0.01
     assert _gain(frequency, channel=3) < 0.01
+    assert _gain(frequency, channel=0, signal="velocity") < 0.01
+    assert _gain(frequency, channel=3, signal="velocity") < 0.01
 
 
 def test_slow_cues_and_constants_pass_and_fz_is_untouched():
@@ -37,8 +40,9 @@ def test_slow_cues_and_constants_pass_and_fz_is_untouched():
     assert _gain(0.625, channel=2) == pytest.approx(1.0, abs=1e-3)
     f = GaitForceFilter(ON, DT)
     for _ in range(100):
-        out = f.step(np.array([5.0, -2.0, 98.0, 1.5]))
+        out, velocity = f.step(np.array([5.0, -2.0, 98.0, 1.5]), np.array([0.3, 0.1, 0.0, 0.2]))
     assert out == pytest.approx([5.0, -2.0, 98.0, 1.5])
+    assert velocity == pytest.approx([0.3, 0.1, 0.0, 0.2])
 
 
 def test_off_by_default_and_switchable_from_the_scenario():

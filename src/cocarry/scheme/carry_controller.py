@@ -48,9 +48,10 @@ class ControllerOutput:
 
 
 class CueFilter(Protocol):
-    """Conditions the measured wrench (fx, fy, fz, tau_z) a planner reads, once per tick."""
+    """Conditions what a planner reads, once per tick: the measured wrench (fx, fy, fz,
+    tau_z) and the velocity dX (the law's output, which carries F through (3))."""
 
-    def step(self, wrench: Vector) -> Vector: ...
+    def step(self, wrench: Vector, velocity: Vector) -> tuple[Vector, Vector]: ...
 
 
 class CarryController:
@@ -79,8 +80,8 @@ class CarryController:
         self._desired = DesiredTrajectory.at_rest(pose)
         self._zero = np.zeros(4)
         self.law.reset(pose)
-        #: Optional conditioning of F before the planner reads it (e.g. the gait's own
-        #: dynamics removed, cocarry.sensing); the law always uses the raw F. None: raw.
+        #: Optional conditioning of F and dX before the planner reads them (e.g. the gait's
+        #: own dynamics removed, cocarry.sensing); the law always uses the raw F. None: raw.
         self.cue_filter: CueFilter | None = None
 
     @property
@@ -150,8 +151,11 @@ class CarryController:
         self.roles.on_joystick(joystick, time_s, self._desired)
         planner = self.roles.planner
         s = self.law.state
-        cue_force = force if self.cue_filter is None else self.cue_filter.step(force)
-        observation = PlannerObservation(time_s, s.position, s.velocity, cue_force, joystick)
+        if self.cue_filter is None:
+            observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        else:
+            cue_force, cue_velocity = self.cue_filter.step(force, s.velocity)
+            observation = PlannerObservation(time_s, s.position, cue_velocity, cue_force, joystick)
         planned = planner.step(observation)
         self._desired = planned.trajectory
         d = planned.trajectory

@@ -7,7 +7,9 @@ thresholds F (the paper's follower) or estimates an intention from it reads thes
 partner's cues. This filter removes them at their known frequencies, ``harmonics / step``,
 with one second-order IIR notch per frequency (designed by ``scipy.signal.iirnotch``, run
 per tick on plain floats), on fx, fy and tau_z; fz, which no planner reads, passes. The
-admittance law keeps the raw F: only the cues are conditioned.
+velocity dX a planner reads (the admittance's output, which the sway in F drives through
+(3)) goes through the same notches on x, y and yaw. The admittance law keeps the raw F:
+only the cues are conditioned.
 """
 
 from __future__ import annotations
@@ -25,16 +27,8 @@ Vector = NDArray[np.float64]
 _CHANNELS = (0, 1, 3)
 
 
-class GaitForceFilter:
-    """Cascaded notches on (fx, fy, tau_z) of a (fx, fy, fz, tau_z) wrench.
-
-    Args:
-        params: Step period, harmonics, quality.
-        period_s: Sampling period [s] (the control period).
-
-    Raises:
-        InvalidParameter: A notched frequency at or above the Nyquist frequency.
-    """
+class _Notches:
+    """Cascaded notches on components (0, 1, 3) of a 4-vector."""
 
     def __init__(self, params: GaitForceParameters, period_s: float) -> None:
         self.params = params
@@ -67,7 +61,7 @@ class GaitForceFilter:
         self._started = True
 
     def step(self, wrench: Vector) -> Vector:
-        """Filter one sample; returns a new array (fx, fy, fz, tau_z)."""
+        """Filter one sample; returns a new array."""
         values = np.asarray(wrench, dtype=float).tolist()
         if not self._started:
             self.reset(values)
@@ -81,3 +75,24 @@ class GaitForceFilter:
                 z[1] = b2 * x - a2 * y
                 out[i] = y
         return np.array(out)
+
+
+class GaitForceFilter:
+    """The notches on (fx, fy, tau_z) of F and on (x, y, yaw) of dX, as a planner reads them.
+
+    Args:
+        params: Step period, harmonics, quality.
+        period_s: Sampling period [s] (the control period).
+
+    Raises:
+        InvalidParameter: A notched frequency at or above the Nyquist frequency.
+    """
+
+    def __init__(self, params: GaitForceParameters, period_s: float) -> None:
+        self.params = params
+        self.force = _Notches(params, period_s)
+        self.velocity = _Notches(params, period_s)
+
+    def step(self, wrench: Vector, velocity: Vector) -> tuple[Vector, Vector]:
+        """Filter one tick's wrench (fx, fy, fz, tau_z) and velocity (x, y, z, yaw)."""
+        return self.force.step(wrench), self.velocity.step(velocity)

@@ -1,9 +1,22 @@
 """Planners of the desired trajectory Xd (Sections III and IV): pure math, no host knowledge."""
 
+from cocarry.planning.adaptive_follower import AdaptiveFollower
+from cocarry.planning.adaptive_parameters import (
+    AdaptiveFollowerParameters,
+    IntentionEstimatorParameters,
+)
+from cocarry.planning.component_gate import ComponentGate
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.haptic_cues import Cue, CueReading, read_cues
 from cocarry.planning.intention import IntendedTrajectory
+from cocarry.planning.intention_regressor import IntentionRegressor, RegressorModel
+from cocarry.planning.intention_velocity_estimator import (
+    IntentionEstimate,
+    IntentionVelocityEstimator,
+)
 from cocarry.planning.joystick_leader import JoystickLeader, command_from_joystick
+from cocarry.planning.learned_follower import LearnedFollower
+from cocarry.planning.learned_parameters import LearnedFollowerParameters
 from cocarry.planning.oracle_follower import OracleFollower
 from cocarry.planning.passive_follower import PassiveFollower
 from cocarry.planning.planner import Planner, PlannerObservation, PlannerOutput
@@ -26,6 +39,9 @@ __all__ = [
     "DEFAULT_TRANSITIONS",
     "FOLLOWER_RULES",
     "TABLE_I",
+    "AdaptiveFollower",
+    "AdaptiveFollowerParameters",
+    "ComponentGate",
     "CriticallyDampedFilter",
     "Cue",
     "CueReading",
@@ -33,8 +49,14 @@ __all__ = [
     "DesiredTrajectory",
     "FollowerParameters",
     "IntendedTrajectory",
+    "IntentionEstimate",
+    "IntentionEstimatorParameters",
+    "IntentionRegressor",
+    "IntentionVelocityEstimator",
     "JoystickLeader",
     "LeaderParameters",
+    "LearnedFollower",
+    "LearnedFollowerParameters",
     "OracleFollower",
     "PassiveFollower",
     "Planner",
@@ -43,6 +65,7 @@ __all__ = [
     "Primitive",
     "PrimitiveFSM",
     "ProactiveFollower",
+    "RegressorModel",
     "SequencePlanner",
     "SequenceStep",
     "TemplateParameters",

@@ -20,10 +20,12 @@ from cocarry.errors import InvalidParameter
 from cocarry.motion_planning.dyad_footprint import DyadFootprint, FootprintParameters
 from cocarry.motion_planning.dyad_path_planner import DyadPathPlanner, NoPathFound
 from cocarry.motion_planning.room_geometry import RoomGeometry
+from cocarry.planning.adaptive_follower import AdaptiveFollower
 from cocarry.planning.bci_leader import BciLeader
 from cocarry.planning.centred_proactive_follower import CentredProactiveFollower
 from cocarry.planning.intention import IntendedTrajectory
 from cocarry.planning.joystick_leader import JoystickLeader
+from cocarry.planning.learned_follower import LearnedFollower
 from cocarry.planning.oracle_follower import OracleFollower
 from cocarry.planning.passive_follower import PassiveFollower
 from cocarry.planning.path_leader import PathLeader
@@ -37,6 +39,7 @@ from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_arbiter import RoleArbiter
 from cocarry.scheme.role_manager import RoleManager
+from cocarry.sensing.gait_force_filter import GaitForceFilter
 
 LEADERS = ("scenario", "planner")
 
@@ -71,7 +74,7 @@ def build_intention(scenario: Scenario) -> IntentionScript:
 
 
 def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory | None) -> Planner:
-    """The follower planner ``kind`` (proactive, passive or oracle)."""
+    """The follower planner ``kind`` (one of FOLLOWERS)."""
     p = scenario.planner
     period = scenario.control.period_s
     if kind == "proactive":
@@ -80,6 +83,10 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "passive":
         return PassiveFollower()
+    if kind == "adaptive":
+        return AdaptiveFollower(p.template, p.adaptive, period, scenario.table.length_m)
+    if kind == "learned":
+        return LearnedFollower(p.template, p.learned, period, scenario.table.length_m)
     if kind == "oracle":
         if intention is None:
             raise ValueError("the oracle follower needs the partner's intention")
@@ -174,7 +181,7 @@ def build_controller(
     if scenario.safety.enabled:
         walking = scenario.walking.pattern_generator if scenario.walking.enabled else None
         safety = SafetySupervisor(scenario.safety, period, walking)
-    return CarryController(
+    controller = CarryController(
         scenario.control,
         roles,
         initial_pose(scenario),
@@ -182,6 +189,9 @@ def build_controller(
         role_arbiter=arbiter,
         safety=safety,
     )
+    if p.gait_force.enabled:
+        controller.cue_filter = GaitForceFilter(p.gait_force, period)
+    return controller
 
 
 def build_leader_device(

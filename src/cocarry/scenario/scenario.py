@@ -9,6 +9,8 @@ from cocarry.devices.bci_source import BciParameters
 from cocarry.devices.scripted_operator import OperatorStep
 from cocarry.devices.scripted_timeline import TimelineEvent
 from cocarry.parameters import Parameters, param
+from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
+from cocarry.planning.learned_parameters import LearnedFollowerParameters
 from cocarry.planning.path_leader_parameters import PathLeaderParameters
 from cocarry.planning.planner_parameters import (
     FollowerParameters,
@@ -25,13 +27,14 @@ from cocarry.scene.robot_parameters import RobotParameters
 from cocarry.scene.table_parameters import TableParameters
 from cocarry.scheme.control_parameters import ControlParameters
 from cocarry.scheme.role_arbiter import RoleArbiterParameters
+from cocarry.sensing.gait_force_parameters import GaitForceParameters
 from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 from cocarry.walking.walking_parameters import WalkingParameters
 from cocarry.world.door import Door
 from cocarry.world.goal_region import GoalRegion
 from cocarry.world.wall import Wall
 
-FOLLOWERS = ("proactive", "passive", "oracle")
+FOLLOWERS = ("proactive", "passive", "oracle", "adaptive", "learned")
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,15 @@ class PlannerSetup(Parameters):
     )
     path_leader: PathLeaderParameters = param(
         PathLeaderParameters(), "-", "the autonomous leader (roles.device = planner)"
+    )
+    adaptive: AdaptiveFollowerParameters = param(
+        AdaptiveFollowerParameters(), "-", "the adaptive follower (beyond the paper)"
+    )
+    learned: LearnedFollowerParameters = param(
+        LearnedFollowerParameters(), "-", "the learned follower (regressed intention)"
+    )
+    gait_force: GaitForceParameters = param(
+        GaitForceParameters(), "-", "notches at the step frequencies on the F planners read"
     )
 
 

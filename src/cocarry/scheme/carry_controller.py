@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,6 +50,13 @@ class ControllerOutput:
     planner: str
     running: bool  # False during the start-up hold
     sensor_fault: bool
+
+
+class CueFilter(Protocol):
+    """Conditions what a planner reads, once per tick: the measured wrench (fx, fy, fz,
+    tau_z) and the velocity dX (the law's output, which carries F through (3))."""
+
+    def step(self, wrench: Vector, velocity: Vector) -> tuple[Vector, Vector]: ...
 
 
 class CarryController:
@@ -101,6 +109,9 @@ class CarryController:
         self.safety = safety
         if safety is not None:
             safety.start_hold(pose)
+        #: Optional conditioning of F and dX before the planner reads them (e.g. the gait's
+        #: own dynamics removed, cocarry.sensing); the law always uses the raw F. None: raw.
+        self.cue_filter: CueFilter | None = None
 
     @property
     def desired(self) -> DesiredTrajectory:
@@ -190,7 +201,11 @@ class CarryController:
         s = self.law.state
         if self.role_arbiter is not None:
             self.role_arbiter.step(time_s, joystick, self.roles, self._desired, s.position, force)
-        observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        if self.cue_filter is None:
+            observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
+        else:
+            cue_force, cue_velocity = self.cue_filter.step(force, s.velocity)
+            observation = PlannerObservation(time_s, s.position, cue_velocity, cue_force, joystick)
         planned = self.roles.planner.step(observation)
         self._desired = planned.trajectory
         return planned

@@ -10,7 +10,10 @@ import pytest
 from cocarry.errors import CocarryError
 from cocarry.scenario import load_scenario
 from cocarry.scenario.fault import Fault
+from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
 from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator
+
+SUPERVISED = MujocoSimulatorParameters(supervised=True)
 
 
 def _scenario(*faults: Fault, duration_s: float = 5.0):
@@ -25,7 +28,8 @@ def test_spike_nan_and_a_walking_failure_on_the_humanoid_stay_within_the_limits(
             Fault(kind="force_spike", start_s=3.0, duration_s=0.1, value=500.0),
             Fault(kind="force_nan", start_s=3.6, duration_s=0.02),
             Fault(kind="walking_solver_failure", start_s=4.0, duration_s=0.3),
-        )
+        ),
+        parameters=SUPERVISED,
     )
     sim.run()
     frame = sim.frame()

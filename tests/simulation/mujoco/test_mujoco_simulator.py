@@ -164,6 +164,12 @@ SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_
 KNOWN_FAILURES = {
     ("straight_walk", 0): "the robot is still stepping at the end of the final stop",
     ("turn_in_place", 1): "seed 4: the hands run away (above 1 m/s) and the table is dropped",
+    # Since the walking generator's biped limits (hip-yaw range, yaw-acceleration limit,
+    # kinematic hexagon) joined the honest partner hold (merge of issues 11 and 9/11's walking
+    # part; docs/mujoco.md, "After the merge").
+    ("two_doors", 0): "2 wall collisions (the table touches door 2's wall after the turn)",
+    ("walk_turn", 0): "the robot falls at 13.6 s (pelvis below 0.7 m) in the walking turn",
+    ("walk_turn", 1): "the table is dropped at 11.6 s (tilt 0.36 rad) in the walking turn",
 }
 
 

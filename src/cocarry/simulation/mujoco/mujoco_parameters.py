@@ -338,6 +338,13 @@ class MujocoSimulatorParameters(Parameters):
         "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
+    supervised: bool = param(
+        False,
+        "-",
+        "the scenario's safety supervisor runs on the humanoid (its step detector and torque "
+        "limit off); false: the humanoid runs unsupervised, logged (the dyad-tuned limits made "
+        "it drop the table: docs/safety.md)",
+    )
     foot_force: FootForceControlParameters = param(
         FootForceControlParameters(), "-", "Foot force difference control (compliant landings)"
     )

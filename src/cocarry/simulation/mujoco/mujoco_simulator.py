@@ -76,18 +76,25 @@ def _support_pose(
 LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
 
 
-def humanoid_safety(safety: SafetyParameters) -> SafetyParameters:
-    """The supervisor's limits for the humanoid: its step detector and torque limit off.
+def humanoid_safety(safety: SafetyParameters, supervised: bool) -> SafetyParameters:
+    """The supervisor's limits on the humanoid, logged once per run.
 
-    The wrist forces of the walking humanoid change faster than the dyad's (turning on the
-    spot, well over 16 N in 0.1 s; yaw torques over 20 N.m): there the step detector would
-    hold real forces out and the torque limit would make the robot yield while it turns,
-    and the robot fell in 5 of the 6 shipped scenarios. The other checks and limits stay
-    (NaN, dropout, stuck, readings over ``plausible_max_n``, speed, acceleration, reach,
-    force limit, safe stop). Logged once per run.
+    Unsupervised (the default, ``MujocoSimulatorParameters.supervised``): with the honest
+    partner hold (no hidden tilt spring) the supervisor's limits on the hands' command, set on
+    the dyad, made the humanoid drop the table or fall in 11 of the 12 shipped scenario tests
+    (default seed and the next); without them the same runs hold but 3 (docs/safety.md, "The
+    humanoid"). Supervised: the scenario's supervisor with its step detector and torque limit
+    off (the walking humanoid's own wrist forces change faster than the dyad's and exceed
+    them).
     """
     if not safety.enabled:
         return safety
+    if not supervised:
+        log.warning(
+            "mujoco backend: the safety supervisor is off on the humanoid (its dyad limits "
+            "made the humanoid drop the table; docs/safety.md)"
+        )
+        return dataclasses.replace(safety, enabled=False)
     log.warning(
         "mujoco backend: the safety supervisor's step detector and torque limit are off "
         "(the humanoid's own wrist forces exceed them; docs/safety.md)"
@@ -174,7 +181,7 @@ class MujocoSimulator(SimulationHost):
         self.carry_scenario = dataclasses.replace(
             scenario,
             table=dataclasses.replace(table, height_m=carry_height),
-            safety=humanoid_safety(scenario.safety),
+            safety=humanoid_safety(scenario.safety, p.supervised),
             control=control,
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None

@@ -102,3 +102,12 @@ def test_a_row_longer_than_the_log_is_refused():
         rec.append([1.0, 2.0, 3.0], ("x",))
     numbers, texts = rec.row(0)
     assert numbers[0] == 1.0 and np.isnan(numbers[1]) and texts == ("x",)
+
+
+def test_a_row_cut_by_a_signal_is_not_in_the_frame():
+    rec = RunRecorder(numeric=("a", "b"), text=("c",))
+    rec.append([1.0, 2.0], ("x",))
+    # A KeyboardInterrupt between the numbers and the texts of an append leaves a half row.
+    rec._values.extend([3.0])
+    frame = rec.frame()
+    assert len(frame) == 1 and frame.a.tolist() == [1.0] and frame.c.tolist() == ["x"]

@@ -186,7 +186,9 @@ def test_compare_run_twice_replaces_its_own_folders(tmp_path, capsys) -> None:  
     assert main(argv) == 0
     assert main(argv) == 0  # its folders are its own: replaced, not refused
     assert sorted(p.name for p in out.iterdir()) == [
+        "adaptive",
         "compare.json",
+        "learned",
         "oracle",
         "passive",
         "proactive",

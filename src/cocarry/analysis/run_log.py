@@ -107,11 +107,15 @@ class RunRecorder:
         self._codes_of[texts] = codes
         return codes
 
+    # Only the first ``rows`` rows: ``rows`` grows last in ``append``, so a signal that stops
+    # the run in the middle of an append (Ctrl-C, SIGTERM) leaves no half row in the log.
     def _numbers(self) -> np.ndarray:
-        return np.frombuffer(self._values, dtype=np.float64).reshape(-1, self._width)
+        count = self.rows * self._width
+        return np.frombuffer(self._values, dtype=np.float64, count=count).reshape(-1, self._width)
 
     def _text_codes(self) -> np.ndarray:
-        return np.frombuffer(self._codes, dtype=np.int16).reshape(-1, len(self.text))
+        count = self.rows * len(self.text)
+        return np.frombuffer(self._codes, dtype=np.int16, count=count).reshape(-1, len(self.text))
 
     def row(self, index: int) -> tuple[np.ndarray, tuple[str, ...]]:
         """Row ``index`` (negative from the end): a copy of its numbers and its texts."""

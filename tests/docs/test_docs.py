@@ -29,12 +29,31 @@ def _default(key: str) -> object:
     return obj
 
 
+# Relative paths a doc names: Markdown link targets, and backticked paths that go up a folder.
+LINK = re.compile(r"\]\(([^)#\s]+)")
+UPWARD = re.compile(r"`((?:\.\./)+[^`\s]*)`")
+
+
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.name)
 def test_no_doc_points_outside_the_repository_or_at_one_machine(doc: Path) -> None:
     text = doc.read_text(encoding="utf-8")
-    for phrase in ("../shared", "shared/paper", "DIGEST.md", "this machine", "this 2-core"):
+    for target in [*LINK.findall(text), *UPWARD.findall(text)]:
+        if "://" in target:
+            continue
+        resolved = (doc.parent / target).resolve()
+        assert resolved.is_relative_to(ROOT.resolve()), f"{doc.name} points outside: {target}"
+    # The paper's digest is not in the repository: the docs restate what they need of it.
+    for phrase in ("DIGEST.md", "this machine", "this 2-core"):
         assert phrase not in text, f"{doc.name} mentions {phrase!r}"
     assert not re.search(r"\((?:works|fails) here", text), doc.name
+
+
+def test_the_outside_check_catches_a_path_above_the_repository() -> None:
+    doc = ROOT / "docs" / "control.md"
+    outside = "../" * (len(doc.relative_to(ROOT).parts) + 1) + "elsewhere/notes.md"
+    assert not (doc.parent / outside).resolve().is_relative_to(ROOT.resolve())
+    assert LINK.findall(f"see [notes]({outside})") == [outside]
+    assert UPWARD.findall(f"read `{outside}`") == [outside]
 
 
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.name)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 
 log = logging.getLogger("cocarry.safety")
@@ -44,8 +45,12 @@ class Intervention:
         self._inactive = 0
         self._events = events
 
-    def update(self, time_s: float, active: bool, detail: str = "") -> None:
-        """Set this tick's flag; log an episode's start and end."""
+    def update(self, time_s: float, active: bool, detail: Callable[[], str] | None = None) -> None:
+        """Set this tick's flag; log an episode's start and end.
+
+        ``detail`` gives the event's text; it is called only when an event is logged (at
+        control rate, formatting it every tick would cost more than the check itself).
+        """
         if not active and not self.episode:  # the usual tick: nothing to do
             self.active = False
             return
@@ -56,11 +61,13 @@ class Intervention:
             if not self.episode:
                 self.episode = True
                 self.episodes += 1
-                self._events.append(SafetyEvent(time_s, self.name, True, detail))
-                log.warning("t=%.3f s: safety: %s (%s) %s", time_s, self.name, self.meaning, detail)
+                text = detail() if detail is not None else ""
+                self._events.append(SafetyEvent(time_s, self.name, True, text))
+                log.warning("t=%.3f s: safety: %s (%s) %s", time_s, self.name, self.meaning, text)
         elif self.episode:
             self._inactive += 1
             if self._inactive >= self.release_ticks:
                 self.episode = False
-                self._events.append(SafetyEvent(time_s, self.name, False, detail))
-                log.warning("t=%.3f s: safety: %s ended %s", time_s, self.name, detail)
+                text = detail() if detail is not None else ""
+                self._events.append(SafetyEvent(time_s, self.name, False, text))
+                log.warning("t=%.3f s: safety: %s ended %s", time_s, self.name, text)

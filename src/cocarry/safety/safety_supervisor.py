@@ -140,8 +140,10 @@ class SafetySupervisor:
         f["sensor_stuck"].update(time_s, check.stuck)
         f["sensor_dropout"].update(time_s, check.dropout)
         f["sensor_spike"].update(time_s, check.spike)
-        f["sensor_bias"].update(time_s, check.bias_n > 0.0, f"{check.bias_n:.1f} N")
-        f["sensor_bad_tare"].update(time_s, check.bad_tare, f"tare {self.sensor.tare.tolist()}")
+        f["sensor_bias"].update(time_s, check.bias_n > 0.0, lambda: f"{check.bias_n:.1f} N")
+        f["sensor_bad_tare"].update(
+            time_s, check.bad_tare, lambda: f"tare {self.sensor.tare.tolist()}"
+        )
         return check
 
     # ------------------------------------------------------------------ engagement
@@ -224,8 +226,8 @@ class SafetySupervisor:
         else:
             wanted = SafetyMode.ENGAGED
         flags = self.flags
-        flags["safety_force_limit"].update(time_s, self._over_force, f"{horizontal:.1f} N")
-        flags["partner_released"].update(time_s, released, f"Fz {float(f[2]):.1f} N")
+        flags["safety_force_limit"].update(time_s, self._over_force, lambda: f"{horizontal:.1f} N")
+        flags["partner_released"].update(time_s, released, lambda: f"Fz {float(f[2]):.1f} N")
         flags["walking_failure"].update(time_s, failed)
         flags["input_lost"].update(time_s, leading and not joystick.connected)
         restart = False
@@ -284,7 +286,7 @@ class SafetySupervisor:
         flags = self.flags
         flags["safety_speed_limit"].update(time_s, m.speed)
         flags["safety_accel_limit"].update(time_s, m.acceleration and not hold)
-        flags["safety_reach_limit"].update(time_s, m.reach, f"{m.reach_m:.2f} m")
+        flags["safety_reach_limit"].update(time_s, m.reach, lambda: f"{m.reach_m:.2f} m")
         return x, v
 
     def start_hold(self, position: Vector) -> None:

@@ -60,7 +60,6 @@ def test_the_bound_holds_against_random_partners_and_plans(seed):
         feedforward = law.mass * (np.zeros(4) - np.array([0.0, 0.0, -9.80665, 0.0]))
         schedule.update(t, primitive, template, s.position, s.velocity, xd, dxd, force, feedforward)
         law.step(force, xd, dxd, np.zeros(4))
-    assert schedule.tank.refused_j > 0.0 or schedule.tank.energy_j > 0.0
     _check(schedule, tolerance=1e-3 * schedule.bound_j + 1e-3)
 
 

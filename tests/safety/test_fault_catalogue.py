@@ -228,7 +228,10 @@ def test_every_fault_kind_is_detected_and_the_hands_stay_within_limits(kind, val
         assert force.max() <= BASE.human.force_limit_n + 15.0
     else:
         assert force.max() <= BASE.safety.force_limit_n
-    assert frame.t.iloc[-1] >= 11.9 or result.summary["failure"]
+    if kind == "walking_solver_failure":
+        assert frame.t.iloc[-1] >= 11.9 or "safe stop" in result.summary["failure"]
+    else:
+        assert result.summary["failure"] is None and frame.t.iloc[-1] >= 11.9
 
 
 def test_without_the_supervisor_a_spike_throws_the_hands():

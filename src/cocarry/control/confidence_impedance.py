@@ -99,7 +99,6 @@ class ConfidenceImpedance:
         self._primitive: Primitive | None = None
         self._stop_entered_s = -math.inf
         self._rise = -math.expm1(-period_s / params.confidence_rise_s)
-        self._last_error = np.zeros(4)
         self._last_error_rate = np.zeros(4)
         self._last_force = np.zeros(4)
         self._have_last = False
@@ -195,7 +194,6 @@ class ConfidenceImpedance:
             k, b = self.nominal_k.copy(), self.nominal_b.copy()
         k = self.tank.limit_stiffness(self.law.stiffness, k, error)
         self.law.set_gains(k, b)
-        self._last_error = error
         self._last_error_rate = rate
         self._last_force = port_force
         self._have_last = True

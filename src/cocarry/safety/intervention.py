@@ -41,7 +41,6 @@ class Intervention:
         self.active = False
         self.episode = False
         self.episodes = 0
-        self.ticks_active = 0
         self._inactive = 0
         self._events = events
 
@@ -56,7 +55,6 @@ class Intervention:
             return
         self.active = active
         if active:
-            self.ticks_active += 1
             self._inactive = 0
             if not self.episode:
                 self.episode = True

@@ -57,6 +57,8 @@ SAFETY_SIGNALS = (
     "engage_fade",
     "reach",
 )
+# The bias column holds the compensated bias [N], not a 0/1 flag.
+_BIAS = SAFETY_SIGNALS.index("sensor_bias")
 
 _FLAGS = {
     "safety_speed_limit": "the hands' speed or yaw rate clamped",
@@ -113,8 +115,7 @@ class SafetySupervisor:
             name: Intervention(name, text, release, self.events) for name, text in _FLAGS.items()
         }
         # The flags in the order of SAFETY_SIGNALS (sensor_bias holds its size instead).
-        named = {**self.flags, "sensor_bias": self.flags["sensor_bias"]}
-        self._ordered = [named[name] for name in SAFETY_SIGNALS[1:15]]
+        self._ordered = [self.flags[name] for name in SAFETY_SIGNALS[1:15]]
         self.mode = SafetyMode.STARTUP
         self.stop_requested = False
         self._mode_since = 0.0
@@ -299,11 +300,7 @@ class SafetySupervisor:
         check = self._check
         values = [float(self.mode)]
         values += [1.0 if flag.active else 0.0 for flag in self._ordered]
-        values[10] = check.bias_n if check is not None else 0.0
+        values[_BIAS] = check.bias_n if check is not None else 0.0
         values.append(self._fade)
         values.append(self.motion.reach_m)
         return values
-
-    def counts(self) -> dict[str, int]:
-        """Episodes of each intervention so far (for a run's summary)."""
-        return {name: flag.episodes for name, flag in self.flags.items()}

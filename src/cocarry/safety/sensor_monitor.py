@@ -77,16 +77,11 @@ class SensorMonitor:
         self._last_raw: list[float] | None = None
         self._same = 0
         self._last_good = np.zeros(4)
-        self._have_good = False
         self._step_start: float | None = None
         self._step_before = (0.0, 0.0)
         self._step_mid: tuple[float, float] | None = None
         #: Steps judged to be real changes of the interaction, not sensor faults.
         self.real_steps = 0
-
-    @property
-    def last_good(self) -> Vector:
-        return self._last_good
 
     def check(self, time_s: float, raw: Vector, taring: bool) -> SensorCheck:
         """Check this tick's reading.
@@ -144,7 +139,6 @@ class SensorMonitor:
                 self._last_good = force
                 return self._verdict(True, spike=True)
         self._last_good = force
-        self._have_good = True
         return self._verdict_fast()
 
     def _finish_tare(self) -> None:

@@ -129,7 +129,10 @@ class RoleArbiter:
             if primitive is not None and primitive != Primitive.STOP:
                 self._partner_led = True
             relaxed = (
-                self._partner_led and primitive == Primitive.STOP and horizontal < p.relaxed_force_n
+                self._partner_led
+                and primitive == Primitive.STOP
+                and horizontal < p.relaxed_force_n
+                and abs(float(force[3])) < p.relaxed_torque_nm
             )
             if not relaxed or self.in_goal(position):
                 self._idle_since = None

@@ -123,9 +123,10 @@ def test_sensed_force_of_a_moved_table_is_its_inertia(frequency_hz: float) -> No
     # the hands move the table alone (the partner only carries its weight): F = m a, so
     # F / X = -m w^2, in phase; no force in phase with the velocity (a spurious damper
     # larger than B made the engaged admittance law oscillate: docs/mujoco.md)
-    response = _sine_response(HumanoidHostParameters(), frequency_hz)
+    # the table's start-up stand removed at once: lowering it (until 1.0 s with the default
+    # 0.5 s) overlapped the analysis window and read 8.7 kg at 2 Hz
+    response = _sine_response(HumanoidHostParameters(support_removal_s=0.0), frequency_hz)
     mass = -response / (2.0 * np.pi * frequency_hz) ** 2
-    # 10 kg of table and 0.92 kg of the partner's hands are moved; since the partner's hands
-    # are a body gripping the table (issue 11) the 2 Hz figure reads 8.7 kg (cause not found)
-    assert 8.0 < mass.real < 14.0
+    # 10 kg of table and 0.92 kg of the partner's hands are moved
+    assert 9.0 < mass.real < 14.0
     assert abs(np.degrees(np.angle(mass))) < 15.0

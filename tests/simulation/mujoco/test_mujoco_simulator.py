@@ -51,15 +51,21 @@ def test_standing_with_the_table_5_s_is_stable() -> None:
     assert pelvis > 0.9
     hands = frame[["hands_x", "hands_y", "hands_z"]].to_numpy()
     assert np.ptp(hands, axis=0).max() < 0.05
-    # the mass estimated from the wrist sensing as the robot's share of (7), the table's other
-    # end on its stand until the partner holds it: the wrists carry less than half of it
-    # (their servos hold the hands level and press the far end onto the stand; measured
-    # 7.3 kg for 10 kg)
-    estimate = frame["mass_estimate"].iloc[-1]
-    assert np.isnan(estimate) or 6.0 < estimate < 12.0
     late = frame[frame["t"] > 3.0]
     table_weight = 10.0 * 9.80665
     assert (late["Ftrue_z"] + late["Fh_z"]).mean() == pytest.approx(table_weight, rel=0.05)
+
+
+# slow: about 6 s of wall time
+def test_the_mass_estimate_is_what_the_wrists_sense() -> None:
+    # M estimated from the wrist sensing as the robot's share of (7), the table's other end on
+    # its stand until the partner holds it: the wrists carry less than half of it (their
+    # servos hold the hands level and press the far end onto the stand; measured 7.94 kg for
+    # 10 kg), so the estimate is low but of the right size
+    sim = MujocoSimulator(short("straight_walk", 3.0))
+    sim.run()
+    estimate = sim.frame()["mass_estimate"].iloc[-1]
+    assert 7.0 < estimate < 11.0
 
 
 class PullingPartner(PartnerModel):

@@ -82,7 +82,13 @@ class RunRecorder:
             raise InvalidParameter(
                 "log row", f"{len(values)} numbers", f"at most {self._width} (the log's columns)"
             )
-        self._values.extend(values.tolist() if isinstance(values, np.ndarray) else values)
+        # ``fromlist`` reads a list twice as fast as ``extend`` reads any iterable.
+        if isinstance(values, list):
+            self._values.fromlist(values)
+        elif isinstance(values, np.ndarray):
+            self._values.fromlist(values.tolist())
+        else:
+            self._values.extend(values)
         if missing:
             padding = self._padding.get(missing)
             if padding is None:

@@ -70,6 +70,9 @@ class RunMonitor:
         self._table_guard = ClearanceGuard(boxes, math.hypot(*self.table_half.tolist()))
         self._robot_guard = ClearanceGuard(boxes, self._robot_radius)
         self._partner_guard = ClearanceGuard(boxes, self._partner_radius)
+        # The last joystick state logged and its word (states are immutable values).
+        self._joystick: object = None
+        self._joystick_text = ""
 
     def check(
         self,
@@ -164,70 +167,79 @@ class RunMonitor:
         ``extra`` (after the walking columns): the values of the recorder's optional columns
         (e.g. ``PARTNER_HOLD_COLUMNS``), in its order.
         """
-        x_yaw = float(out.position[3])
-        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
-        vx, vy = out.velocity[:2].tolist()
-        dvx, dvy = out.desired.velocity[:2].tolist()
-        fx, fy = out.force_used[:2].tolist()
-        hx, hy = float(partner_wrench[0]), float(partner_wrench[1])
-        v_frontal = cf * vx + sf * vy
+        # One list per row, built from the arrays' ``tolist`` and plain floats: at control
+        # rate, this is cheaper than any per-value conversion.
         d = out.desired
+        position = out.position.tolist()
+        velocity = out.velocity.tolist()
+        desired_velocity = d.velocity.tolist()
+        force = out.force_used.tolist()
+        wrench = (
+            partner_wrench.tolist() if isinstance(partner_wrench, np.ndarray) else partner_wrench
+        )
+        x_yaw = position[3]
+        cf, sf = math.cos(x_yaw), math.sin(x_yaw)
+        vx, vy = velocity[0], velocity[1]
+        hx, hy = float(wrench[0]), float(wrench[1])
+        v_frontal = cf * vx + sf * vy
         values: list[float] = [time_s]
-        extend = values.extend
-        for part in (
-            out.position,
-            out.velocity,
-            d.position,
-            d.velocity,
-            d.acceleration,
-            out.equilibrium,
-            out.force_used,
-        ):
-            extend(part.tolist())
+        values += position
+        values += velocity
+        values += d.position.tolist()
+        values += desired_velocity
+        values += d.acceleration.tolist()
+        values += out.equilibrium.tolist()
+        values += force
         # The host's own signals: numpy arrays or lists of floats.
-        for signal in (true_wrench, partner_wrench, hands_pose):
-            extend(signal.tolist() if isinstance(signal, np.ndarray) else signal)
-        extend((float(grasp_pose[0]), float(grasp_pose[1])))
-        extend((float(grasp_velocity[0]), float(grasp_velocity[1])))
-        values.extend((float(robot_body[0]), float(robot_body[1])))
+        values += true_wrench.tolist() if isinstance(true_wrench, np.ndarray) else true_wrench
+        values += wrench
+        values += hands_pose.tolist() if isinstance(hands_pose, np.ndarray) else hands_pose
+        values += (
+            float(grasp_pose[0]),
+            float(grasp_pose[1]),
+            float(grasp_velocity[0]),
+            float(grasp_velocity[1]),
+            float(robot_body[0]),
+            float(robot_body[1]),
+        )
         if partner_body is None:
-            values.extend((math.nan, math.nan))
+            values += (math.nan, math.nan)
         else:
-            values.extend((float(partner_body[0]), float(partner_body[1])))
-        values.extend(out.template.tolist())
+            values += (float(partner_body[0]), float(partner_body[1]))
+        values += out.template.tolist()
         values += (
             v_frontal,
-            cf * dvx + sf * dvy,
-            cf * fx + sf * fy,
+            cf * desired_velocity[0] + sf * desired_velocity[1],
+            cf * force[0] + sf * force[1],
             -self._damping_xy * v_frontal,
             cf * hx + sf * hy,
-            float(contacts.table),
-            float(contacts.robot),
-            float(contacts.partner),
-            float(contacts.in_goal),
-            float(out.sensor_fault),
-            float(out.running),
+            1.0 if contacts.table else 0.0,
+            1.0 if contacts.robot else 0.0,
+            1.0 if contacts.partner else 0.0,
+            1.0 if contacts.in_goal else 0.0,
+            1.0 if out.sensor_fault else 0.0,
+            1.0 if out.running else 0.0,
             controller.mass_estimate_kg,
         )
-        if controller.safety is not None:
-            values.extend(controller.safety.signals())
-        else:
-            values.extend(_NO_SAFETY)
+        safety = controller.safety
+        values += safety.signals() if safety is not None else _NO_SAFETY
         texts = _texts(time_s, out, controller, partner)
         if walking is not None:
-            for part in (
-                walking.com_position[:2],
-                walking.com_velocity[:2],
-                walking.zmp,
-                walking.left_foot_pose,
-                walking.right_foot_pose,
-            ):
-                values.extend(part.tolist())
-            values.extend(walking.reference_velocity_local)
-            values.append(float(walking.safe_stop))
-        support = "none" if walking is None else str(walking.support_phase)
-        texts = (*texts, support, joystick_text(controller.joystick))
-        values.extend(extra)
+            values += walking.com_position[:2].tolist()
+            values += walking.com_velocity[:2].tolist()
+            values += walking.zmp.tolist()
+            values += walking.left_foot_pose.tolist()
+            values += walking.right_foot_pose.tolist()
+            values += walking.reference_velocity_local
+            values.append(1.0 if walking.safe_stop else 0.0)
+            support = str(walking.support_phase)
+        else:
+            support = "none"
+        joystick = controller.joystick
+        if joystick is not self._joystick:
+            self._joystick, self._joystick_text = joystick, joystick_text(joystick)
+        texts = (*texts, support, self._joystick_text)
+        values += extra
         self.recorder.append(values, texts)
 
 

@@ -60,6 +60,7 @@ class RunMonitor:
         self.world = WorldMap(scenario.walls, scenario.doors, scenario.goal or GoalRegion())
         self.has_goal = scenario.goal is not None
         self.table_half = np.array([0.5 * scenario.table.length_m, 0.5 * scenario.table.width_m])
+        self._table_half_xy = (0.5 * scenario.table.length_m, 0.5 * scenario.table.width_m)
         self.collisions = 0
         self.goal_time_s: float | None = None
         self._colliding = False
@@ -117,7 +118,7 @@ class RunMonitor:
             ]
             log.warning("t=%.3f s: collision of the %s with a wall", time_s, " and ".join(what))
         self._colliding = colliding
-        in_goal = self.has_goal and self.world.rectangle_in_goal(table_center, self.table_half, yaw)
+        in_goal = self.has_goal and world.rectangle_in_goal((tx, ty), self._table_half_xy, yaw)
         if in_goal and self.goal_time_s is None:
             self.goal_time_s = time_s
             log.info("t=%.3f s: table in the goal region", time_s)

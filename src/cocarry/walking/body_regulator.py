@@ -108,8 +108,10 @@ class BodyFollowsHandsRegulator:
         p = self.params
         hx, hy, hyaw = hands_pose_world
         hx, hy, hyaw = float(hx), float(hy), float(hyaw)
-        desired_x = hx - p.hands_offset_m * math.cos(hyaw)
-        desired_y = hy - p.hands_offset_m * math.sin(hyaw)
+        offset = p.hands_offset_m
+        cos_h, sin_h = math.cos(hyaw), math.sin(hyaw)
+        desired_x = hx - offset * cos_h
+        desired_y = hy - offset * sin_h
         com_x, com_y, _ = walking_state.com_position.tolist()
         ex_w = desired_x - com_x
         ey_w = desired_y - com_y
@@ -130,8 +132,8 @@ class BodyFollowsHandsRegulator:
         if p.feedforward:
             # Velocity of the desired CoM, c_d = hands - offset (cos, sin)(yaw):
             # c_d' = v_hands - offset * yaw' (-sin, cos)(yaw), in the robot frame, saturated.
-            dvx = hvx + p.hands_offset_m * hwz * math.sin(hyaw)
-            dvy = hvy - p.hands_offset_m * hwz * math.cos(hyaw)
+            dvx = hvx + offset * hwz * sin_h
+            dvy = hvy - offset * hwz * cos_h
             # The dead-zones remove the noise of the estimate (the hands at rest), as the
             # position dead-zones remove the walking sway.
             limit, yaw_limit = p.max_feedforward_velocity_m_s, p.max_feedforward_yaw_rate_rad_s

@@ -32,6 +32,7 @@ def quintic_step(
     T3, T4, T5 = T**3, T**4, T**5
     t3, t4, t5 = t**3, t**4, t**5
     pos, vel, acc = [], [], []
+    add_pos, add_vel, add_acc = pos.append, vel.append, acc.append
     for p0, v0, a0, p1 in zip(position, velocity, acceleration, target, strict=True):
         d = p1 - p0 - v0 * T - a0 * T * T / 2
         e = -v0 - a0 * T
@@ -40,9 +41,9 @@ def quintic_step(
         c3 = (10 * d - 4 * e * T + f * T * T / 2) / T3
         c4 = (-15 * d + 7 * e * T - f * T * T) / T4
         c5 = (6 * d - 3 * e * T + f * T * T / 2) / T5
-        pos.append(p0 + v0 * t + a0 * t * t / 2 + c3 * t3 + c4 * t4 + c5 * t5)
-        vel.append(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t3 + 5 * c5 * t4)
-        acc.append(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t3)
+        add_pos(p0 + v0 * t + a0 * t * t / 2 + c3 * t3 + c4 * t4 + c5 * t5)
+        add_vel(v0 + a0 * t + 3 * c3 * t * t + 4 * c4 * t3 + 5 * c5 * t4)
+        add_acc(a0 + 6 * c3 * t + 12 * c4 * t * t + 20 * c5 * t3)
     return pos, vel, acc
 
 

@@ -37,6 +37,11 @@ def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
+def _read_only(array: FloatArray) -> FloatArray:
+    array.flags.writeable = False
+    return array
+
+
 def _rotate(yaw: float, x: float, y: float) -> tuple[float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     return c * x - s * y, s * x + c * y
@@ -114,8 +119,8 @@ class WalkingPatternGenerator:
         half = p.feet_spacing_m / 2
         lx, ly = _rotate(yaw, 0.0, half)
         self.feet: dict[FootSide, FloatArray] = {
-            FootSide.LEFT: np.array([x + lx, y + ly, 0.0, yaw]),
-            FootSide.RIGHT: np.array([x - lx, y - ly, 0.0, yaw]),
+            FootSide.LEFT: _read_only(np.array([x + lx, y + ly, 0.0, yaw])),
+            FootSide.RIGHT: _read_only(np.array([x - lx, y - ly, 0.0, yaw])),
         }
         self.liftoff: dict[FootSide, FloatArray] = {s: f.copy() for s, f in self.feet.items()}
         self.timing_state = TimingState()
@@ -179,15 +184,19 @@ class WalkingPatternGenerator:
         # Exact integration over the tick under the held jerk: c+ = A c + B j, per axis.
         a01, a02 = self._tick_a
         b0, b1, b2 = self._tick_b
-        jerk = self.jerk.tolist()
-        com = []
-        for (c, v, a), j in zip(self.com.tolist(), jerk, strict=True):
-            com.append([c + a01 * v + a02 * a + b0 * j, v + a01 * a + b1 * j, a + b2 * j])
-        self.com = np.array(com)
+        jx, jy = self.jerk.tolist()
+        (cx, vx, ax), (cy, vy, ay) = self.com.tolist()
+        self.com = np.array(
+            [
+                [cx + a01 * vx + a02 * ax + b0 * jx, vx + a01 * ax + b1 * jx, ax + b2 * jx],
+                [cy + a01 * vy + a02 * ay + b0 * jy, vy + a01 * ay + b1 * jy, ay + b2 * jy],
+            ]
+        )
         self.body_yaw += reference[2] * dt
-        if self.timing_state.is_swing:
-            side = self.timing_state.support_side.other
-            self.feet[side] = self.swing.step(self.swing_target, dt)
+        timing = self.timing_state
+        if timing.is_swing:
+            side = timing.support_side.other
+            self.feet[side] = _read_only(self.swing.step(self.swing_target, dt))
         self._tick = (self._tick + 1) % self.ticks_per_sample
         self.time_s += dt
         return self.state()
@@ -198,24 +207,28 @@ class WalkingPatternGenerator:
         last = self._last
         (cx, vx, ax), (cy, vy, ay) = self.com.tolist()
         k = self._zmp_gain
+        timing = self.timing_state
+        feet = self.feet
+        # Positional: the 17 fields in their order (keywords cost more at control rate). The
+        # feet's arrays are read-only and replaced, never changed: the state shares them.
         return WalkingState(
-            time_s=self.time_s,
-            com_position=np.array([cx, cy, h]),
-            com_velocity=np.array([vx, vy, 0.0]),
-            com_acceleration=np.array([ax, ay, 0.0]),
-            zmp=np.array([cx + k * ax, cy + k * ay]),  # z = c - (h / g) c''
-            left_foot_pose=self.feet[FootSide.LEFT].copy(),
-            right_foot_pose=self.feet[FootSide.RIGHT].copy(),
-            support_phase=self.timing_state.support_phase,
-            timing_phase=self.timing_state.phase.value,
-            body_yaw=self.body_yaw,
-            reference_velocity_local=self.reference,
-            footsteps_planned=self._footsteps,
-            safe_stop=self.safe_stop,
-            mpc_status=self._last_status,
-            mpc_build_time_s=last.build_time_s if last else 0.0,
-            mpc_solve_time_s=last.solve_time_s if last else 0.0,
-            mpc_iterations=last.iterations if last else 0,
+            self.time_s,
+            np.array([cx, cy, h]),
+            np.array([vx, vy, 0.0]),
+            np.array([ax, ay, 0.0]),
+            np.array([cx + k * ax, cy + k * ay]),  # z = c - (h / g) c''
+            feet[FootSide.LEFT],
+            feet[FootSide.RIGHT],
+            timing.support_phase,
+            timing.phase.value,
+            self.body_yaw,
+            self.reference,
+            self._footsteps,
+            self.safe_stop,
+            self._last_status,
+            last.build_time_s if last else 0.0,
+            last.solve_time_s if last else 0.0,
+            last.iterations if last else 0,
         )
 
     # ------------------------------------------------------------------ MPC sample
@@ -241,7 +254,7 @@ class WalkingPatternGenerator:
             # Touchdown: the swing foot lands exactly on its target, or where it was measured.
             side = old.support_side.other
             tx, ty, tyaw = self.swing_target
-            self.feet[side] = np.array([tx, ty, 0.0, tyaw])
+            self.feet[side] = _read_only(np.array([tx, ty, 0.0, tyaw]))
             self.touchdowns += 1
             self.last_touchdown_side = side
             measured = self._measured_feet
@@ -253,7 +266,7 @@ class WalkingPatternGenerator:
                 for foot in (FootSide.LEFT, FootSide.RIGHT):
                     fx, fy, fyaw = (float(v) for v in measured[foot])
                     yaw = float(self.feet[foot][3])  # kept continuous (not wrapped)
-                    self.feet[foot] = np.array([fx, fy, 0.0, yaw + _wrap(fyaw - yaw)])
+                    self.feet[foot] = _read_only(np.array([fx, fy, 0.0, yaw + _wrap(fyaw - yaw)]))
         return new
 
     def _move_com_rigidly(

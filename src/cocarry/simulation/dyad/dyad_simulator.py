@@ -30,7 +30,7 @@ from cocarry.simulation.dyad.table_body import TableBody
 from cocarry.simulation.fault_injector import FaultInjector
 from cocarry.simulation.faulty_solver import FaultySolver
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
-from cocarry.simulation.human.partner_model import GraspState, PartnerModel
+from cocarry.simulation.human.partner_model import PartnerModel
 from cocarry.simulation.run_monitor import RunMonitor
 from cocarry.simulation.simulation_host import SimulationHost
 from cocarry.walking.body_regulator import BodyFollowsHandsRegulator
@@ -116,13 +116,15 @@ class DyadSimulator(SimulationHost):
         self.world = self.monitor.world
         self.step_index = 0
         self.done = False
-        self.partner_wrench = np.zeros(4)
+        #: The partner's wrench (fx, fy, fz, tau_z) of the last tick: an array or four floats.
+        self.partner_wrench: np.ndarray | list[float] = np.zeros(4)
         self.true_wrench: list[float] = [0.0, 0.0, 0.0, 0.0]
         self.joystick: JoystickState = RELEASED
         self._robot_offset = scenario.robot.footprint_offset_m
         self._robot_radius = scenario.robot.footprint_radius_m
         self._partner_offset = scenario.human.footprint_offset_m
         self._partner_radius = scenario.human.footprint_radius_m
+        self._table_half_length = 0.5 * scenario.table.length_m
 
     def observation(self) -> dict[str, float]:
         """Named signals of the scene, for closed-loop operators and live displays."""
@@ -139,62 +141,62 @@ class DyadSimulator(SimulationHost):
         """Advance one control tick and record it."""
         t = self.time_s
         faults = self.faults
+        faulty = bool(faults)
         force = self.sensor.read()
-        if faults:
+        if faulty:
             faults.update(t)
             force = faults.reading(t, force)
         if self.leader_device is not None:
             self.joystick = self.leader_device.read(t, self.observation())
-            if faults:
+            if faulty:
                 self.joystick = faults.joystick(t, self.joystick)
         legs = None
-        if self.walking_state is not None:
-            com = self.walking_state.com_position
-            failed = self._walking_broken or self.walking_state.safe_stop
+        walking_state = self.walking_state
+        if walking_state is not None:
+            com = walking_state.com_position
+            failed = self._walking_broken or walking_state.safe_stop
             legs = LegsStatus((float(com[0]), float(com[1])), failed)
         out = self.controller.step(t, force, self.joystick, legs)
         # Inside the host the hands' and the table's four numbers stay plain lists.
-        pose = self.servo.step(out.position)
-        vel, acc = self.servo.velocity, self.servo.acceleration
+        servo = self.servo
+        pose = servo.step(out.position)
+        vel, acc = servo.velocity, servo.acceleration
         grasp_pose, grasp_vel = self.table.partner_grasp(pose, vel)
         if self.partner is not None:
-            grasp = GraspState(np.array(grasp_pose), np.array(grasp_vel))
-            state = faults.partner_state(t) if faults else None
+            state = faults.partner_state(t) if faulty else None
             if state is None:
                 self._frozen_at = None
                 # A partner who froze or let go resumes their plan where they left it.
-                self.partner_wrench = self.partner.step(t - self._partner_pause_s, grasp, out.role)
+                self.partner_wrench = self.partner.step_values(
+                    t - self._partner_pause_s, grasp_pose, grasp_vel, out.role
+                )
             else:
                 self._partner_pause_s += self.period_s
                 self.partner_wrench = self._partner_fault(state, grasp_pose, grasp_vel)
         self.true_wrench = self.table.robot_wrench(pose, acc, vel, self.partner_wrench)
-        self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
+        self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faulty else self.true_wrench)
 
         px, py, _, yaw = pose
         ux, uy = math.cos(yaw), math.sin(yaw)
-        h = self.monitor.table_half[0]
-        if (
-            self.walker is not None
-            and self.regulator is not None
-            and self.walking_state is not None
-        ):
+        h = self._table_half_length
+        if self.walker is not None and self.regulator is not None and walking_state is not None:
             # V.B: the body follows the hands; the pattern generator walks it there.
-            reference = self.regulator.step((px, py, yaw), self.walking_state)
+            reference = self.regulator.step((px, py, yaw), walking_state)
             if not self._walking_broken:
                 try:
                     self.walking_state = self.walker.step(reference)
                 except Exception as exc:  # any solver error: a defined safe stop, logged
                     log.error("t=%.3f s: the walking generator raised %r: safe stop", t, exc)
                     self._walking_broken = True
-            robot_body = tuple(self.walking_state.com_position[:2].tolist())
+            com = self.walking_state.com_position
+            robot_body = (float(com[0]), float(com[1]))
         else:
             back = self._robot_offset
             robot_body = (px - back * ux, py - back * uy)
         partner_body = None
         if self.partner is not None:
             ahead = self._partner_offset
-            gx, gy = grasp_pose[0], grasp_pose[1]
-            partner_body = (gx + ahead * ux, gy + ahead * uy)
+            partner_body = (grasp_pose[0] + ahead * ux, grasp_pose[1] + ahead * uy)
         m = self.monitor
         contacts = m.check(t, (px + h * ux, py + h * uy), yaw, robot_body, partner_body)
         m.record(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -61,7 +62,6 @@ class ImpedanceHuman(PartnerModel):
         self._role_changed_at: float | None = None
         self._follow_target = [0.0, 0.0, 0.0, 0.0]
         self._height = math.nan
-        self._last_wrench = np.zeros(4)
         self._desired: list[float] = [0.0, 0.0, 0.0, 0.0]
         # A following partner smooths what it perceives before extrapolating it.
         self._smoothing = -math.expm1(-period_s / params.perception_smoothing_s)
@@ -75,7 +75,9 @@ class ImpedanceHuman(PartnerModel):
     def intention_label(self, time_s: float) -> Primitive | None:
         return self.intention.label(time_s) if self._leading else None
 
-    def _update_role(self, time_s: float, robot_role: Role, grasp: GraspState) -> None:
+    def _update_role(
+        self, time_s: float, robot_role: Role, pose: list[float], velocity: list[float]
+    ) -> None:
         if robot_role != self._role_seen:
             self._role_seen = robot_role
             self._role_changed_at = time_s
@@ -86,8 +88,8 @@ class ImpedanceHuman(PartnerModel):
             lead = self._role_seen != Role.LEADER
             if lead != self._leading:
                 self._leading = lead
-                self._follow_target = grasp.pose.tolist()
-                self._velocity_estimate = grasp.velocity.tolist()
+                self._follow_target = list(pose)
+                self._velocity_estimate = list(velocity)
                 self._trend_estimate = [0.0, 0.0, 0.0, 0.0]
 
     def _intended_grasp(self, time_s: float) -> tuple[list[float], list[float], list[float]]:
@@ -104,18 +106,28 @@ class ImpedanceHuman(PartnerModel):
         return pose, vel, acc
 
     def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
+        return np.array(
+            self.step_values(time_s, grasp.pose.tolist(), grasp.velocity.tolist(), robot_role)
+        )
+
+    def step_values(
+        self,
+        time_s: float,
+        pose: Sequence[float],
+        velocity: Sequence[float],
+        robot_role: Role,
+    ) -> list[float]:
         p = self.params
-        if math.isnan(self._height):
-            self._height = float(grasp.pose[2])
         # Plain lists: this runs at control rate on a handful of numbers.
-        pose_now, vel_now = grasp.pose.tolist(), grasp.velocity.tolist()
+        pose_now, vel_now = [float(v) for v in pose], [float(v) for v in velocity]
+        if math.isnan(self._height):
+            self._height = pose_now[2]
         self._perceived.append((pose_now, vel_now))
         pose_seen, vel_seen = self._perceived[0]
-        self._update_role(time_s, robot_role, grasp)
+        self._update_role(time_s, robot_role, pose_now, vel_now)
         grip = min(max((time_s - p.grasp_time_s) / p.grasp_ramp_s, 0.0), 1.0)
         if grip <= 0.0:
-            self._last_wrench = np.zeros(4)
-            return self._last_wrench
+            return [0.0, 0.0, 0.0, 0.0]
         share = p.load_share * self.mass
         if self._leading:
             target, target_vel, target_acc = self._intended_grasp(time_s)
@@ -165,16 +177,12 @@ class ImpedanceHuman(PartnerModel):
         )
         nx, ny, nz = self._noise.row()
         sigma = p.force_noise_std_n
-        wrench = np.array(
-            [
-                grip * (fx + sigma * nx),
-                grip * (fy + sigma * ny),
-                grip * (fz + sigma * nz),
-                grip * tau,
-            ]
-        )
-        self._last_wrench = wrench
-        return wrench
+        return [
+            grip * (fx + sigma * nx),
+            grip * (fy + sigma * ny),
+            grip * (fz + sigma * nz),
+            grip * tau,
+        ]
 
     def telemetry(self) -> dict[str, float | str]:
         return {

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +29,20 @@ class PartnerModel(ABC):
     @abstractmethod
     def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
         """Wrench (fx, fy, fz, tau_z) in the world frame at the partner's grasp [N], [N.m]."""
+
+    def step_values(
+        self,
+        time_s: float,
+        pose: Sequence[float],
+        velocity: Sequence[float],
+        robot_role: Role,
+    ) -> Vector | Sequence[float]:
+        """The same wrench as :meth:`step`, the grasp given as four floats each.
+
+        A host that keeps its numbers as plain floats calls this; a model may override it
+        to work on floats and return them (fx, fy, fz, tau_z), the result is the same.
+        """
+        return self.step(time_s, GraspState(np.array(pose), np.array(velocity)), robot_role)
 
     @abstractmethod
     def intention_label(self, time_s: float) -> Primitive | None:

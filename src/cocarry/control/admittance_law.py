@@ -19,6 +19,7 @@ from cocarry.errors import InvalidParameter, SensorFault
 
 Vector = NDArray[np.float64]
 _GRAVITY_LIST = GRAVITY.tolist()
+_AXES = (0, 1, 2, 3)
 
 
 @dataclass(slots=True)
@@ -119,7 +120,7 @@ class AdmittanceLaw:
         # A sum is finite only if every term is (inf - inf and anything + nan are nan).
         if not math.isfinite(sum(f)):
             raise SensorFault(f"non-finite force measurement {force_measured!r}")
-        # Scalar loop over the four axes: at control rate, cheaper than numpy on 4 numbers.
+        # Scalar code over the four axes: at control rate, cheaper than numpy on 4 numbers.
         x, v, a = xd.tolist(), dxd.tolist(), ddxd.tolist()
         pos = self.state.position.tolist()
         k, b, g, m, ib = self._k_list, self._b_list, self._gain_list, self._mass_list, self._ib_list
@@ -127,15 +128,16 @@ class AdmittanceLaw:
         x0 = [0.0, 0.0, 0.0, 0.0]
         new_pos = [0.0, 0.0, 0.0, 0.0]
         new_vel = [0.0, 0.0, 0.0, 0.0]
-        for i in range(4):
+        for i in _AXES:
+            k_i, x_i, p_i = k[i], x[i], pos[i]
             # (4) K X0 = M (ddXd - G) + B dXd + K Xd
-            d = m[i] * (a[i] - _GRAVITY_LIST[i]) + b[i] * v[i] + k[i] * x[i]
-            x0[i] = d * ik[i] + x[i] * nk[i]
+            d = m[i] * (a[i] - _GRAVITY_LIST[i]) + b[i] * v[i] + k_i * x_i
+            x0[i] = d * ik[i] + x_i * nk[i]
             # (3) solved for X:  B dX + K X = K X0 - F, exact over the period for held inputs.
             net = d - f[i]
-            p = pos[i] + (net - k[i] * pos[i]) * g[i]
+            p = p_i + (net - k_i * p_i) * g[i]
             new_pos[i] = p
-            new_vel[i] = (net - k[i] * p) * ib[i]
+            new_vel[i] = (net - k_i * p) * ib[i]
         self.last_equilibrium = np.array(x0)
         s = self.state
         s.position = np.array(new_pos)

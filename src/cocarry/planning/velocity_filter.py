@@ -94,12 +94,38 @@ class CriticallyDampedFilter:
     def step_values(self, command: Sequence[float]) -> tuple[list[float], list[float]]:
         """Advance one period with ``command`` held; return (y, dy/dt) as lists."""
         p00, p01, p10, p11 = self._p00, self._p01, self._p10, self._p11
-        y_new = []
-        dy_new = []
-        for u, y, dy in zip(command, self._y, self._dy, strict=True):
-            e = y - u
-            y_new.append(u + p00 * e + p01 * dy)
-            dy_new.append(p10 * e + p11 * dy)
+        y, dy = self._y, self._dy
+        if len(y) == 3 and len(command) == 3:
+            # The planners' three channels, unrolled (the loop below, at control rate).
+            u0, u1, u2 = command
+            e0, e1, e2 = y[0] - u0, y[1] - u1, y[2] - u2
+            d0, d1, d2 = dy
+            y_new = [u0 + p00 * e0 + p01 * d0, u1 + p00 * e1 + p01 * d1, u2 + p00 * e2 + p01 * d2]
+            dy_new = [p10 * e0 + p11 * d0, p10 * e1 + p11 * d1, p10 * e2 + p11 * d2]
+        elif len(y) == 4 and len(command) == 4:
+            # The hands' servo: four channels (x, y, z, yaw), unrolled likewise.
+            u0, u1, u2, u3 = command
+            e0, e1, e2, e3 = y[0] - u0, y[1] - u1, y[2] - u2, y[3] - u3
+            d0, d1, d2, d3 = dy
+            y_new = [
+                u0 + p00 * e0 + p01 * d0,
+                u1 + p00 * e1 + p01 * d1,
+                u2 + p00 * e2 + p01 * d2,
+                u3 + p00 * e3 + p01 * d3,
+            ]
+            dy_new = [
+                p10 * e0 + p11 * d0,
+                p10 * e1 + p11 * d1,
+                p10 * e2 + p11 * d2,
+                p10 * e3 + p11 * d3,
+            ]
+        else:
+            y_new = []
+            dy_new = []
+            for u, y_i, dy_i in zip(command, y, dy, strict=True):
+                e = y_i - u
+                y_new.append(u + p00 * e + p01 * dy_i)
+                dy_new.append(p10 * e + p11 * dy_i)
         self._y, self._dy = y_new, dy_new
         return y_new, dy_new
 

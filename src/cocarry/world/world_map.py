@@ -37,11 +37,16 @@ class WorldMap:
         return any(self.boxes.overlaps_circle(center, radius))
 
     def rectangle_in_goal(self, center: Point, half_extents: Point, angle: float) -> bool:
+        lo, hi = self._goal_bounds
+        cx, cy = center[0], center[1]
+        # A rectangle inside the box has its centre inside it: the usual tick (the table far
+        # from the goal, or NaN) ends here, with the same answer as the full test.
+        if not (lo[0] <= cx <= hi[0] and lo[1] <= cy <= hi[1]):
+            return False
         # The rectangle's axis-aligned extent, from its half extents projected on x and y.
         c, s = abs(math.cos(angle)), abs(math.sin(angle))
         hx = c * half_extents[0] + s * half_extents[1]
         hy = s * half_extents[0] + c * half_extents[1]
-        lo, hi = self._goal_bounds
         return bool(
             center[0] - hx >= lo[0]
             and center[0] + hx <= hi[0]

@@ -118,8 +118,10 @@ class ImpedanceHuman(PartnerModel):
         robot_role: Role,
     ) -> list[float]:
         p = self.params
-        # Plain lists: this runs at control rate on a handful of numbers.
-        pose_now, vel_now = [float(v) for v in pose], [float(v) for v in velocity]
+        # Plain lists: this runs at control rate on a handful of numbers. A host's lists are
+        # kept as given (it makes new ones every tick and never changes them).
+        pose_now = pose if type(pose) is list else [float(v) for v in pose]
+        vel_now = velocity if type(velocity) is list else [float(v) for v in velocity]
         if math.isnan(self._height):
             self._height = pose_now[2]
         self._perceived.append((pose_now, vel_now))

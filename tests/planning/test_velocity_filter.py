@@ -47,3 +47,22 @@ def test_acceleration_matches_finite_differences():
 def test_invalid(omega, period):
     with pytest.raises(InvalidParameter):
         CriticallyDampedFilter(omega, period)
+
+
+@pytest.mark.parametrize("channels", [3, 4])
+def test_unrolled_channels_equal_the_general_loop_bit_for_bit(channels):
+    # The three- and four-channel filters (the planners', the hands' servo) are unrolled for
+    # speed; a six-channel filter runs the general loop on the same inputs twice over.
+    rng = np.random.default_rng(5)
+    small = CriticallyDampedFilter(4.0, 0.005, channels=channels)
+    wide = CriticallyDampedFilter(4.0, 0.005, channels=6)
+    start = rng.normal(size=channels)
+    small.reset(start, -start)
+    wide.reset(np.resize(start, 6), -np.resize(start, 6))
+    for _ in range(200):
+        command = rng.normal(size=channels).tolist()
+        y, dy = small.step_values(command)
+        y_wide, dy_wide = wide.step_values((command * 2)[:6])
+        assert y == y_wide[:channels] and dy == dy_wide[:channels]
+    with pytest.raises(ValueError, match="zip"):
+        small.step_values([0.0] * (channels + 1))

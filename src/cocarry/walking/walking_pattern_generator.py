@@ -106,6 +106,7 @@ class WalkingPatternGenerator:
         self._tick_a = (float(self._A_tick[0, 1]), float(self._A_tick[0, 2]))
         self._tick_b = tuple(self._B_tick.tolist())
         self._zmp_gain = float(self.lipm.zmp_row[2])
+        self._com_height = float(p.com_height_m)
         self.timing = StepTiming(p)
         self.mpc = WalkingMPC(p, solver)
         self.orientation_qp = FootstepOrientationQP(p, self.mpc.solver)
@@ -186,12 +187,9 @@ class WalkingPatternGenerator:
         b0, b1, b2 = self._tick_b
         jx, jy = self.jerk.tolist()
         (cx, vx, ax), (cy, vy, ay) = self.com.tolist()
-        self.com = np.array(
-            [
-                [cx + a01 * vx + a02 * ax + b0 * jx, vx + a01 * ax + b1 * jx, ax + b2 * jx],
-                [cy + a01 * vy + a02 * ay + b0 * jy, vy + a01 * ay + b1 * jy, ay + b2 * jy],
-            ]
-        )
+        cx, vx, ax = cx + a01 * vx + a02 * ax + b0 * jx, vx + a01 * ax + b1 * jx, ax + b2 * jx
+        cy, vy, ay = cy + a01 * vy + a02 * ay + b0 * jy, vy + a01 * ay + b1 * jy, ay + b2 * jy
+        self.com = np.array([[cx, vx, ax], [cy, vy, ay]])
         self.body_yaw += reference[2] * dt
         timing = self.timing_state
         if timing.is_swing:
@@ -199,13 +197,19 @@ class WalkingPatternGenerator:
             self.feet[side] = _read_only(self.swing.step(self.swing_target, dt))
         self._tick = (self._tick + 1) % self.ticks_per_sample
         self.time_s += dt
-        return self.state()
+        return self._state(cx, vx, ax, cy, vy, ay)
 
     def state(self) -> WalkingState:
         """The current walking state."""
-        h = self.params.com_height_m
-        last = self._last
         (cx, vx, ax), (cy, vy, ay) = self.com.tolist()
+        return self._state(cx, vx, ax, cy, vy, ay)
+
+    def _state(
+        self, cx: float, vx: float, ax: float, cy: float, vy: float, ay: float
+    ) -> WalkingState:
+        """The walking state with the CoM state (position, velocity, acceleration) per axis."""
+        h = self._com_height
+        last = self._last
         k = self._zmp_gain
         timing = self.timing_state
         feet = self.feet

@@ -31,7 +31,9 @@ def quintic_step(
     t = dt
     T3, T4, T5 = T**3, T**4, T**5
     t3, t4, t5 = t**3, t**4, t**5
-    pos, vel, acc = [], [], []
+    pos: list[float] = []
+    vel: list[float] = []
+    acc: list[float] = []
     add_pos, add_vel, add_acc = pos.append, vel.append, acc.append
     for p0, v0, a0, p1 in zip(position, velocity, acceleration, target, strict=True):
         d = p1 - p0 - v0 * T - a0 * T * T / 2

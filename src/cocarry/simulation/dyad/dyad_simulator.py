@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -117,7 +118,7 @@ class DyadSimulator(SimulationHost):
         self.step_index = 0
         self.done = False
         #: The partner's wrench (fx, fy, fz, tau_z) of the last tick: an array or four floats.
-        self.partner_wrench: np.ndarray | list[float] = np.zeros(4)
+        self.partner_wrench: np.ndarray | Sequence[float] = np.zeros(4)
         self.true_wrench: list[float] = [0.0, 0.0, 0.0, 0.0]
         self.joystick: JoystickState = RELEASED
         self._robot_offset = scenario.robot.footprint_offset_m
@@ -184,11 +185,11 @@ class DyadSimulator(SimulationHost):
             reference = self.regulator.step((px, py, yaw), walking_state)
             if not self._walking_broken:
                 try:
-                    self.walking_state = self.walker.step(reference)
+                    self.walking_state = walking_state = self.walker.step(reference)
                 except Exception as exc:  # any solver error: a defined safe stop, logged
                     log.error("t=%.3f s: the walking generator raised %r: safe stop", t, exc)
                     self._walking_broken = True
-            com = self.walking_state.com_position
+            com = walking_state.com_position
             robot_body = (float(com[0]), float(com[1]))
         else:
             back = self._robot_offset

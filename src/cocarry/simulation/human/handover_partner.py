@@ -27,7 +27,6 @@ from cocarry.planning.primitive import Primitive
 from cocarry.scene.human_parameters import HumanParameters
 from cocarry.scheme.role import Role
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
-from cocarry.simulation.human.partner_model import GraspState
 
 
 @dataclass(frozen=True)
@@ -85,15 +84,17 @@ class HandoverPartner(ImpedanceHuman):
             return None
         return Primitive.STOP if self._hold is not None else self.intention.label(time_s)
 
-    def _update_role(self, time_s: float, robot_role: Role, grasp: GraspState) -> None:
+    def _update_role(
+        self, time_s: float, robot_role: Role, pose: list[float], velocity: list[float]
+    ) -> None:
         lead = self.true_leader(time_s) == Role.FOLLOWER
         if lead != self._leading:
             self._leading = lead
-            self._follow_target = grasp.pose.tolist()
-            self._velocity_estimate = grasp.velocity.tolist()
+            self._follow_target = list(pose)
+            self._velocity_estimate = list(velocity)
             self._trend_estimate = [0.0, 0.0, 0.0, 0.0]
             # Taking back: hold the table where it is now.
-            self._hold = grasp.pose.tolist() if lead and time_s > 0.0 else None
+            self._hold = list(pose) if lead and time_s > 0.0 else None
 
     def _intended_grasp(self, time_s: float) -> tuple[list[float], list[float], list[float]]:
         if self._hold is not None:

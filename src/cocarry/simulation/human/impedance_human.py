@@ -56,7 +56,7 @@ class ImpedanceHuman(PartnerModel):
         self.rng = rng
         self._noise = NoiseBlock(rng, 3)
         self._delay = max(1, round(params.reaction_delay_s / period_s))
-        self._perceived: deque[tuple[Vector, Vector]] = deque(maxlen=self._delay + 1)
+        self._perceived: deque[tuple[list[float], list[float]]] = deque(maxlen=self._delay + 1)
         self._leading = True
         self._role_seen = Role.FOLLOWER
         self._role_changed_at: float | None = None
@@ -120,8 +120,8 @@ class ImpedanceHuman(PartnerModel):
         p = self.params
         # Plain lists: this runs at control rate on a handful of numbers. A host's lists are
         # kept as given (it makes new ones every tick and never changes them).
-        pose_now = pose if type(pose) is list else [float(v) for v in pose]
-        vel_now = velocity if type(velocity) is list else [float(v) for v in velocity]
+        pose_now: list[float] = pose if type(pose) is list else [float(v) for v in pose]
+        vel_now: list[float] = velocity if type(velocity) is list else [float(v) for v in velocity]
         if math.isnan(self._height):
             self._height = pose_now[2]
         self._perceived.append((pose_now, vel_now))

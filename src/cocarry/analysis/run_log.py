@@ -94,7 +94,7 @@ class RunRecorder:
             if padding is None:
                 padding = self._padding[missing] = [math.nan] * missing
             self._values.extend(padding)
-        self._codes.extend(codes)
+        self._codes.fromlist(codes)
         self.rows += 1
         if self.rows == self._next_call and self._listener is not None:
             self._next_call += self._listen_every

@@ -95,7 +95,7 @@ _COMPONENTS = (
     ("walking generator, per tick", "walker.step"),
     ("  MPC sample (amortised)", "walker._sample"),
     ("  swing foot", "walker.swing.step"),
-    ("  walking state", "walker.state"),
+    ("  walking state", "walker._state"),
     ("body regulator", "regulator.step"),
     ("partner model", "partner.step_values"),
     ("force sensor", "sensor.read"),

@@ -193,6 +193,7 @@ def _evaluate_population(args: argparse.Namespace) -> int:
         resume=args.resume,
         quiet=args.quiet,
         log_level=logging.INFO if args.verbose else logging.ERROR,
+        safety=args.safety == "on",
     )
     result = evaluate(config)
     print(
@@ -412,6 +413,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--workers", type=int, default=None, help="processes (local) or CPUs (ray); default 1 / all"
     )
     pop.add_argument("--resume", action="store_true", help="continue an interrupted evaluation")
+    pop.add_argument(
+        "--safety",
+        choices=["on", "off"],
+        default="on",
+        help="off: every episode without the safety supervisor, the paper's scheme (default on)",
+    )
     p_eval.set_defaults(func=cmd_evaluate, seed=0)
     for action in p_eval._actions:
         if action.dest == "seed":

@@ -3,7 +3,8 @@ every follower on an engine (resumable), gather the rows, write the report.
 
 Output folder::
 
-    evaluation.json      what was evaluated (population, split, seed, backend) and each session
+    evaluation.json      what was evaluated (population, split, seed, backend, safety) and each
+                         session
     scenarios/NAME.toml  every episode, re-runnable alone with ``cocarry run FILE``
     rows/*.json          one finished (episode, follower) row each, written as it finishes
     episodes.parquet     all rows, one per episode and follower
@@ -12,10 +13,10 @@ Output folder::
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +37,7 @@ from cocarry.evaluation.scenario_writer import label_comments, write_scenario
 DEFAULT_FOLLOWERS = ("passive", "proactive", "oracle")
 
 
-@dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True)
 class EvaluationConfig:
     """What to evaluate and how (the flags of ``cocarry evaluate``)."""
 
@@ -53,9 +54,12 @@ class EvaluationConfig:
     resume: bool = False
     quiet: bool = False
     log_level: int = logging.ERROR
+    #: False: every episode runs without the safety supervisor (``--safety off``), to measure
+    #: what the supervisor changes; the written scenarios say ``[safety] enabled = false``.
+    safety: bool = True
 
 
-@dataclass
+@dataclasses.dataclass
 class EvaluationResult:
     frame: pd.DataFrame
     report: Path
@@ -86,6 +90,7 @@ def _manifest_key(config: EvaluationConfig, population: dict[str, Any]) -> dict[
         "split": config.split,
         "seed": config.seed,
         "backend": config.backend,
+        "safety": config.safety,
     }
 
 
@@ -126,6 +131,16 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
     scenarios = config.out / "scenarios"
     tasks = []
     done = store.done()
+    if not config.safety:
+        episodes = [
+            dataclasses.replace(
+                e,
+                scenario=dataclasses.replace(
+                    e.scenario, safety=dataclasses.replace(e.scenario.safety, enabled=False)
+                ),
+            )
+            for e in episodes
+        ]
     for episode in episodes:
         path = scenarios / f"{episode.name}.toml"
         header = [

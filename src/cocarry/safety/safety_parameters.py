@@ -107,21 +107,18 @@ class SafetyParameters(Parameters):
     tare_max_n: float = param(
         50.0, "N", "a start-up offset larger than this is a faulty sensor", gt=0.0, le=500.0
     )
-    step_window_s: float = param(
-        0.1, "s", "window of the step detector (spikes and bias steps)", gt=0.0, le=1.0
-    )
     step_threshold_n: float = param(
-        16.0,
+        20.0,
         "N",
-        "a horizontal force change over the window beyond this is no interaction (normal: "
-        "5 on the dyad, 12.6 on the walking humanoid)",
+        "a change of the sensor's input (the reading with the sensor's low-pass undone) within "
+        "one tick beyond this is the sensor's own (normal: 12.9 at most on the dyad)",
         gt=0.0,
-        le=500.0,
+        le=1000.0,
     )
     spike_max_s: float = param(
         0.5,
         "s",
-        "a step that has not returned after this long is a bias and is compensated",
+        "a step that has not stepped back after this long is judged: a bias or a real change",
         gt=0.0,
         le=10.0,
     )

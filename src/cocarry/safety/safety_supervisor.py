@@ -69,7 +69,7 @@ _FLAGS = {
     "sensor_nan": "non-finite force reading: bridged by the last good one, then hands held",
     "sensor_stuck": "stuck force reading: bridged, then hands held",
     "sensor_dropout": "no force data (zeros): bridged, then hands held",
-    "sensor_spike": "force step beyond any interaction: held out",
+    "sensor_spike": "force step beyond any interaction: compensated while judged",
     "sensor_bias": "force bias step compensated",
     "sensor_bad_tare": "start-up offset beyond the limit: never engaging",
     "partner_released": "the partner let go: hands held",
@@ -86,6 +86,9 @@ class SafetySupervisor:
         period_s: Control period [s].
         walking: The walking generator's parameters when the robot walks (their velocity
             limits bound Xd); None: no legs to follow (Xd bounded by the hands' own limits).
+        sensor_cutoff_hz: Cut-off of the wrist sensor's first-order low-pass [Hz], the model
+            of the sensing chain the bias detector inverts (:class:`SensorMonitor`); None:
+            the reading is taken as the sensor's input.
     """
 
     def __init__(
@@ -93,10 +96,11 @@ class SafetySupervisor:
         params: SafetyParameters,
         period_s: float,
         walking: WalkingParameters | None = None,
+        sensor_cutoff_hz: float | None = None,
     ) -> None:
         self.params = p = params
         self.period_s = period_s
-        self.sensor = SensorMonitor(params, period_s)
+        self.sensor = SensorMonitor(params, period_s, sensor_cutoff_hz)
         self.motion = MotionLimiter(params, period_s)
         m = p.walking_margin
         if walking is not None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,7 +24,7 @@ class SensorCheck:
         non_finite: A NaN or inf reading this tick.
         stuck: Identical readings on every axis for ``stuck_s``.
         dropout: The reading is exactly zero on every axis (no data).
-        spike: A step beyond any interaction is being held out.
+        spike: A step beyond any interaction is being compensated while it is judged.
         bias_n: The horizontal bias compensated now [N].
         bad_tare: The start-up offset is beyond ``tare_max_n``.
     """
@@ -48,26 +47,43 @@ class SensorMonitor:
       offset, subtracted from then on (an offset under ``tare_min_n`` is noise and kept).
     - NaN/inf and stuck readings (bit-identical on every axis for ``stuck_s``: a real sensor's
       noise never repeats) make the reading invalid; the last good value is reported.
-    - A horizontal change over ``step_window_s`` larger than ``step_threshold_n`` is faster than
-      any interaction through the table: the value from before the step is held. If the
-      reading returns within ``spike_max_s`` it was a spike. If it stays, and stays put (its
-      size at the end within ``bias_steady_n`` of its size half-way, at most ``bias_max_n``),
-      it is a bias step: a sensor offset does not change as the hands move, a partner's
-      force does. Its size is compensated from then on (a second step back removes it).
-      A step that grows or fades is a real change of the interaction and is used as read.
+    - Bias steps and spikes, on a model of the sensing chain (see :meth:`_steps`): the
+      wrist sensor low-passes the wrench at its input, ``F_k = F_(k-1) + a (w_k - F_(k-1))``
+      with ``a = 1 - exp(-2 pi f_c T)``, so its input is recovered from two readings,
+      ``w_k = (F_k - (1 - a) F_(k-1)) / a``. The wrench a table transmits is continuous: its
+      input changes from one tick to the next by a few newtons (the table's inertia times
+      the hands' change of acceleration, the partner's arm impedance times the change of the
+      relative velocity: 12.9 N at most on the population's worst adaptive run). A change
+      of ``w`` within one tick larger than ``step_threshold_n`` is the sensor's own: it is
+      compensated at once, through the same filter, so the law never sees it and the robot
+      does not move under it (no hold, no delay). If the input steps back within
+      ``spike_max_s`` it was a spike. If it stays and stays put (the reading's change since
+      the step within ``bias_steady_n`` between half-way and ``spike_max_s``, at most
+      ``bias_max_n``) it is a bias and stays compensated (a second step back removes it).
+      A step after which the reading moves on is a real change of the interaction (a
+      partner stopping dead): the compensation is released through the filter, within a
+      few ticks, and the reading is used as it is.
     - A horizontal reading above ``plausible_max_n`` is invalid however long it lasts.
 
     Args:
         params: The supervisor's parameters.
         period_s: Control period [s].
+        sensor_cutoff_hz: Cut-off of the sensor's first-order low-pass [Hz]; None: the
+            reading is the sensor's input (no filter).
     """
 
-    def __init__(self, params: SafetyParameters, period_s: float) -> None:
+    def __init__(
+        self, params: SafetyParameters, period_s: float, sensor_cutoff_hz: float | None = None
+    ) -> None:
         self.params = params
         self.period_s = period_s
-        self._window = max(1, round(params.step_window_s / period_s))
         self._stuck_ticks = max(2, round(params.stuck_s / period_s))
-        self._history: deque[tuple[float, float]] = deque(maxlen=self._window + 1)
+        #: The sensor filter's gain per tick (1: no filter).
+        self.alpha = (
+            1.0
+            if sensor_cutoff_hz is None
+            else -math.expm1(-2.0 * math.pi * sensor_cutoff_hz * period_s)
+        )
         self.tare = np.zeros(4)
         self.bias = np.zeros(4)
         self._tare_sum = np.zeros(4)
@@ -79,7 +95,16 @@ class SensorMonitor:
         self._last_good = np.zeros(4)
         self._step_start: float | None = None
         self._step_before = (0.0, 0.0)
+        # The previous tared reading and the input it implies (None: no valid previous tick).
+        self._previous: tuple[float, float] | None = None
+        self._input = (0.0, 0.0)
+        # The bias at the sensor's input: accepted, plus the step being judged; and its
+        # image through the sensor's filter, which is what the reading carries.
+        self._accepted = (0.0, 0.0)
+        self._pending = (0.0, 0.0)
+        self._filtered = (0.0, 0.0)
         self._step_mid: tuple[float, float] | None = None
+        self._implausible_since: float | None = None
         #: Steps judged to be real changes of the interaction, not sensor faults.
         self.real_steps = 0
 
@@ -98,9 +123,11 @@ class SensorMonitor:
         p = self.params
         # A sum is finite only if every term is (inf - inf and anything + nan are nan).
         if len(values) != 4 or not math.isfinite(values[0] + values[1] + values[2] + values[3]):
+            self._previous = None
             return self._verdict(False, non_finite=True)
         if values == [0.0, 0.0, 0.0, 0.0]:
             # Exact zeros on every axis: no real sensor with noise reads that (a dropout).
+            self._previous = None
             return self._verdict(False, dropout=True)
         if values == self._last_raw:
             self._same += 1
@@ -108,6 +135,7 @@ class SensorMonitor:
             self._same = 0
         self._last_raw = values
         if self._same + 1 >= self._stuck_ticks:
+            self._previous = None
             return self._verdict(False, stuck=True)
         reading = np.array(values)
         if taring:
@@ -117,28 +145,26 @@ class SensorMonitor:
             self._finish_tare()
         if self.bad_tare:
             return self._verdict(False)
-        force = reading - self.tare - self.bias
+        force = reading - self.tare
+        if not taring:
+            self._steps(time_s, float(force[0]), float(force[1]))
+            bx, by = self._filtered
+            force[0] -= bx
+            force[1] -= by
         if math.hypot(float(force[0]), float(force[1])) > p.plausible_max_n and not taring:
             # No one carrying a table pushes this hard: a sensor fault, whatever its length.
-            # Bridged by the value from before it like a spike, then invalid.
-            if self._step_start is None:
-                before = self._history[0] if self._history else tuple(self._last_good[:2])
-                self._step_start = time_s
-                self._step_before = (float(before[0]), float(before[1]))
-            if time_s - self._step_start < p.spike_max_s:
-                bridged = self._last_good.copy()
-                bridged[0], bridged[1] = self._step_before
-                bridged[2] = force[2]
-                self._last_good = bridged
-                return self._verdict(True, spike=True)
-            return self._verdict(False, spike=True)
-        if not taring:
-            held = self._steps(time_s, force)
-            if held is not None:
-                force[0], force[1] = held
-                self._last_good = force
-                return self._verdict(True, spike=True)
+            # Bridged by the last good value like a spike, then invalid.
+            if self._implausible_since is None:
+                self._implausible_since = time_s
+            bridged = self._last_good.copy()
+            bridged[2] = force[2]
+            self._last_good = bridged
+            valid = time_s - self._implausible_since < p.spike_max_s
+            return self._verdict(valid, spike=True)
+        self._implausible_since = None
         self._last_good = force
+        if self._step_start is not None:
+            return self._verdict(True, spike=True)
         return self._verdict_fast()
 
     def _finish_tare(self) -> None:
@@ -158,51 +184,70 @@ class SensorMonitor:
             offset[3] = 0.0
         self.tare = offset
 
-    def _steps(self, time_s: float, force: Vector) -> tuple[float, float] | None:
-        """The held (fx, fy) while a step is being judged, else None."""
+    def _steps(self, time_s: float, fx: float, fy: float) -> None:
+        """Update the bias estimate from this tick's tared horizontal reading (fx, fy) [N]."""
         p = self.params
-        fx, fy = float(force[0]), float(force[1])
-        if self._step_start is not None:
-            bx, by = self._step_before
-            elapsed = time_s - self._step_start
-            if elapsed >= p.step_window_s and math.hypot(fx - bx, fy - by) < p.spike_return_n:
-                self._end_step()
-                return None
-            if self._step_mid is None and elapsed >= 0.5 * p.spike_max_s:
-                self._step_mid = (fx - bx, fy - by)
-            if elapsed >= p.spike_max_s:
-                mx, my = self._step_mid if self._step_mid is not None else (fx - bx, fy - by)
-                dx, dy = fx - bx, fy - by
-                steady = math.hypot(dx - mx, dy - my) < p.bias_steady_n
-                if steady and math.hypot(dx, dy) <= p.bias_max_n:
-                    # It stayed, and it does not follow the motion as a partner's force would:
-                    # a bias step of this size, compensated from now on.
-                    self.bias[0] += dx
-                    self.bias[1] += dy
-                    if math.hypot(self.bias[0], self.bias[1]) < p.spike_return_n:
-                        self.bias[:2] = 0.0
-                    force[0], force[1] = bx, by
-                else:
-                    # A real change of the interaction (it grows or fades as the hands move):
-                    # the reading is used as it is.
-                    self.real_steps += 1
-                self._end_step()
-                return None
-            return (bx, by)
-        history = self._history
-        if len(history) == history.maxlen:
-            ox, oy = history[0]
-            if math.hypot(fx - ox, fy - oy) > p.step_threshold_n:
+        a = self.alpha
+        previous = self._previous
+        self._previous = (fx, fy)
+        if previous is None:
+            # No valid reading before this one: the sensor's input is not known yet.
+            self._input = (fx, fy)
+            return
+        # The sensor's input, from its filter: w_k = (F_k - (1 - a) F_(k-1)) / a.
+        wx = (fx - (1.0 - a) * previous[0]) / a
+        wy = (fy - (1.0 - a) * previous[1]) / a
+        jx, jy = wx - self._input[0], wy - self._input[1]
+        self._input = (wx, wy)
+        if math.hypot(jx, jy) > p.step_threshold_n:
+            if self._step_start is None:
                 self._step_start = time_s
-                self._step_before = (ox, oy)
-                return (ox, oy)
-        history.append((fx, fy))
-        return None
+                self._step_before = previous
+                self._step_mid = None
+                self._pending = (jx, jy)
+            else:
+                qx, qy = self._pending[0] + jx, self._pending[1] + jy
+                self._pending = (qx, qy)
+                if math.hypot(qx, qy) < p.spike_return_n:
+                    # It stepped back: a spike, over.
+                    self._pending = (0.0, 0.0)
+                    self._step_start = None
+        elif self._step_start is not None:
+            self._judge(time_s, fx, fy)
+        # The compensation, through the sensor's own filter.
+        ix = self._accepted[0] + self._pending[0]
+        iy = self._accepted[1] + self._pending[1]
+        gx, gy = self._filtered
+        self._filtered = (gx + a * (ix - gx), gy + a * (iy - gy))
+        bx, by = self._accepted
+        self.bias[0], self.bias[1] = bx, by
 
-    def _end_step(self) -> None:
+    def _judge(self, time_s: float, fx: float, fy: float) -> None:
+        """Decide what the step being compensated is, once it has lasted ``spike_max_s``."""
+        p = self.params
+        elapsed = time_s - self._step_start  # type: ignore[operator]
+        bx, by = self._step_before
+        # The reading's change since the step, the step itself included.
+        dx, dy = fx - bx, fy - by
+        if self._step_mid is None and elapsed >= 0.5 * p.spike_max_s:
+            self._step_mid = (dx, dy)
+        if elapsed < p.spike_max_s:
+            return
+        mx, my = self._step_mid if self._step_mid is not None else (dx, dy)
+        qx, qy = self._pending
+        steady = math.hypot(dx - mx, dy - my) < p.bias_steady_n
+        if steady and math.hypot(qx + self._accepted[0], qy + self._accepted[1]) <= p.bias_max_n:
+            # It stayed, and stayed put: the sensor's offset changed. Compensated from now on.
+            ax, ay = self._accepted[0] + qx, self._accepted[1] + qy
+            if math.hypot(ax, ay) < p.spike_return_n:
+                ax = ay = 0.0
+            self._accepted = (ax, ay)
+        else:
+            # The reading moved on after the step: the interaction changed; used as read.
+            self.real_steps += 1
+        self._pending = (0.0, 0.0)
         self._step_start = None
         self._step_mid = None
-        self._history.clear()
 
     def _verdict_fast(self) -> SensorCheck:
         """The usual tick's verdict: a valid reading, nothing to report."""

@@ -180,7 +180,9 @@ def build_controller(
     safety = None
     if scenario.safety.enabled:
         walking = scenario.walking.pattern_generator if scenario.walking.enabled else None
-        safety = SafetySupervisor(scenario.safety, period, walking)
+        safety = SafetySupervisor(
+            scenario.safety, period, walking, sensor_cutoff_hz=scenario.robot.force_cutoff_hz
+        )
     controller = CarryController(
         scenario.control,
         roles,

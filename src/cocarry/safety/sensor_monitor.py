@@ -57,9 +57,11 @@ class SensorMonitor:
       of ``w`` within one tick larger than ``step_threshold_n`` is the sensor's own: it is
       compensated at once, through the same filter, so the law never sees it and the robot
       does not move under it (no hold, no delay). If the input steps back within
-      ``spike_max_s`` it was a spike. If it stays and stays put (the reading's change since
-      the step within ``bias_steady_n`` between half-way and ``spike_max_s``, at most
-      ``bias_max_n``) it is a bias and stays compensated (a second step back removes it).
+      ``spike_max_s`` it was a spike. If it stays and stays put (the reading's change over
+      the second half of ``spike_max_s`` within ``bias_steady_n``: the robot does not move
+      under the compensated step, so a bias leaves the interaction as it was, while a partner
+      who stopped dead is walked into; at most ``bias_max_n``) it is a bias and stays
+      compensated (a second step back removes it).
       A step after which the reading moves on is a real change of the interaction (a
       partner stopping dead): the compensation is released through the filter, within a
       few ticks, and the reading is used as it is.

@@ -44,18 +44,22 @@ class DesiredLimiter:
         self.yaw_rate, self.acceleration = yaw_rate, acceleration
         self.period_s = period_s
         self.active = False
-        self._last: DesiredTrajectory | None = None
+        # The last output's (x, y, yaw) and (vx, vy, wz), as plain floats: at control rate,
+        # cheaper than copying three arrays every tick.
+        self._last: tuple[float, float, float, float, float, float] | None = None
 
     def reset(self, sample: DesiredTrajectory) -> None:
         """Restart from ``sample`` (at engagement and re-engagement)."""
-        self._last = sample.copy()
+        p0, p1, _, p3 = sample.position.tolist()
+        v0, v1, _, v3 = sample.velocity.tolist()
+        self._last = (p0, p1, p3, v0, v1, v3)
         self.active = False
 
-    def _inside(self, vx: float, vy: float, wz: float, yaw: float) -> bool:
-        """(vx, vy) world [m/s] and wz [rad/s] within the limits in the frame of ``yaw``."""
+    def _inside(self, vx: float, vy: float, wz: float, c: float, s: float) -> bool:
+        """(vx, vy) world [m/s] and wz [rad/s] within the limits in the frame (c, s) = (cos,
+        sin) of Xd's heading."""
         if abs(wz) > self.yaw_rate + 1e-9:
             return False
-        c, s = math.cos(yaw), math.sin(yaw)
         frontal, lateral = c * vx + s * vy, -s * vx + c * vy
         return (
             -self.backward - 1e-9 <= frontal <= self.forward + 1e-9
@@ -66,45 +70,40 @@ class DesiredLimiter:
         """The Xd sample the law may use this tick."""
         last = self._last
         dt = self.period_s
+        p0, p1, p2, p3 = planned.position.tolist()
+        u0, u1, u2, u3 = planned.velocity.tolist()
         if last is None:
-            self._last = planned.copy()
+            self._last = (p0, p1, p3, u0, u1, u3)
             return planned
-        p0, p1, _, p3 = planned.position.tolist()
-        q0, q1, _, q3 = last.position.tolist()
-        u0, u1, _, u3 = planned.velocity.tolist()
+        q0, q1, q3, l0, l1, l3 = last
+        cp, sp = math.cos(p3), math.sin(p3)
         # Within the limits, and (when following) close enough to be rejoined in one tick.
-        if self._inside(u0, u1, u3, p3) and self._inside(
-            (p0 - q0) / dt, (p1 - q1) / dt, (p3 - q3) / dt, p3
+        if self._inside(u0, u1, u3, cp, sp) and self._inside(
+            (p0 - q0) / dt, (p1 - q1) / dt, (p3 - q3) / dt, cp, sp
         ):
             self.active = False
-            self._last = planned.copy()
+            self._last = (p0, p1, p3, u0, u1, u3)
             return planned
-        needed = (planned.position - last.position) / dt
-        needed[2] = planned.velocity[2]
+        n0, n1, n3 = (p0 - q0) / dt, (p1 - q1) / dt, (p3 - q3) / dt
         self.active = True
-        yaw = float(last.position[3])
-        c, s = math.cos(yaw), math.sin(yaw)
-        frontal = c * needed[0] + s * needed[1]
-        lateral = -s * needed[0] + c * needed[1]
+        c, s = math.cos(q3), math.sin(q3)
+        frontal = c * n0 + s * n1
+        lateral = -s * n0 + c * n1
         frontal = min(max(frontal, -self.backward), self.forward)
         lateral = min(max(lateral, -self.lateral), self.lateral)
-        velocity = np.array(
-            [
-                c * frontal - s * lateral,
-                s * frontal + c * lateral,
-                planned.velocity[2],
-                min(max(needed[3], -self.yaw_rate), self.yaw_rate),
-            ]
-        )
-        change = velocity[:2] - last.velocity[:2]
-        size = float(np.hypot(*change))
+        v0 = c * frontal - s * lateral
+        v1 = s * frontal + c * lateral
+        v3 = min(max(n3, -self.yaw_rate), self.yaw_rate)
+        d0, d1 = v0 - l0, v1 - l1
+        size = math.hypot(d0, d1)
         bound = self.acceleration * dt
         if size > bound:
-            velocity[:2] = last.velocity[:2] + change * (bound / size)
-        position = last.position + velocity * dt
-        position[2] = planned.position[2]
-        acceleration = (velocity - last.velocity) / dt
-        acceleration[2] = planned.acceleration[2]
-        out = DesiredTrajectory(position, velocity, acceleration)
-        self._last = out.copy()
-        return out
+            v0, v1 = l0 + d0 * (bound / size), l1 + d1 * (bound / size)
+        x0, x1, x3 = q0 + v0 * dt, q1 + v1 * dt, q3 + v3 * dt
+        a2 = float(planned.acceleration[2])
+        self._last = (x0, x1, x3, v0, v1, v3)
+        return DesiredTrajectory(
+            np.array([x0, x1, p2, x3]),
+            np.array([v0, v1, u2, v3]),
+            np.array([(v0 - l0) / dt, (v1 - l1) / dt, a2, (v3 - l3) / dt]),
+        )

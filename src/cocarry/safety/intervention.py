@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -44,11 +45,18 @@ class Intervention:
         self._inactive = 0
         self._events = events
 
-    def update(self, time_s: float, active: bool, detail: Callable[[], str] | None = None) -> None:
+    def update(
+        self,
+        time_s: float,
+        active: bool,
+        detail: Callable[[], str] | str | None = None,
+        value: float = math.nan,
+    ) -> None:
         """Set this tick's flag; log an episode's start and end.
 
-        ``detail`` gives the event's text; it is called only when an event is logged (at
-        control rate, formatting it every tick would cost more than the check itself).
+        ``detail`` gives the event's text: a function, or a format string applied to
+        ``value``. It is used only when an event is logged (at control rate, formatting it,
+        or even making a closure for it, every tick would cost more than the check itself).
         """
         if not active and not self.episode:  # the usual tick: nothing to do
             self.active = False
@@ -59,13 +67,21 @@ class Intervention:
             if not self.episode:
                 self.episode = True
                 self.episodes += 1
-                text = detail() if detail is not None else ""
+                text = _text(detail, value)
                 self._events.append(SafetyEvent(time_s, self.name, True, text))
                 log.warning("t=%.3f s: safety: %s (%s) %s", time_s, self.name, self.meaning, text)
         elif self.episode:
             self._inactive += 1
             if self._inactive >= self.release_ticks:
                 self.episode = False
-                text = detail() if detail is not None else ""
+                text = _text(detail, value)
                 self._events.append(SafetyEvent(time_s, self.name, False, text))
                 log.warning("t=%.3f s: safety: %s ended %s", time_s, self.name, text)
+
+
+def _text(detail: Callable[[], str] | str | None, value: float) -> str:
+    if detail is None:
+        return ""
+    if isinstance(detail, str):
+        return detail.format(value)
+    return detail()

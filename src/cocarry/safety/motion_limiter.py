@@ -35,12 +35,17 @@ class MotionLimiter:
         self.acceleration = False
         self.reach = False
         self.reach_m = math.nan
-        self._position: Vector | None = None
-        self._velocity = np.zeros(4)
+        # The last command (X, dX) as plain floats: at control rate, cheaper than arrays.
+        self._position: list[float] | None = None
+        self._velocity = [0.0, 0.0, 0.0, 0.0]
 
     def reset(self, position: Vector, velocity: Vector | None = None) -> None:
-        self._position = np.array(position, dtype=float)
-        self._velocity = np.zeros(4) if velocity is None else np.array(velocity, dtype=float)
+        self._position = [float(v) for v in np.asarray(position, dtype=float)]
+        self._velocity = (
+            [0.0, 0.0, 0.0, 0.0]
+            if velocity is None
+            else [float(v) for v in np.asarray(velocity, dtype=float)]
+        )
 
     def step(
         self,
@@ -60,11 +65,12 @@ class MotionLimiter:
         p = self.params
         dt = self.period_s
         if self._position is None:
-            self._position = np.array(position, dtype=float)
+            self._position = np.asarray(position, dtype=float).tolist()
         # Plain floats: at control rate, cheaper than numpy on four numbers.
-        x0, x1, x2, x3 = self._position.tolist()
-        l0, l1, l2, l3 = self._velocity.tolist()
-        v0, v1, v2, v3 = (0.0, 0.0, 0.0, 0.0) if hold else velocity.tolist()
+        x0, x1, x2, x3 = self._position
+        l0, l1, l2, l3 = self._velocity
+        law_velocity = velocity.tolist()
+        v0, v1, v2, v3 = (0.0, 0.0, 0.0, 0.0) if hold else law_velocity
         # Speed.
         speed = math.hypot(v0, v1)
         fast = speed > p.max_speed_m_s
@@ -118,10 +124,11 @@ class MotionLimiter:
             accel = True
         self.speed, self.acceleration, self.reach = fast, accel, reach
         if hold or fast or accel or reach:
-            x = np.array([x0 + v0 * dt, x1 + v1 * dt, x2 + v2 * dt, x3 + v3 * dt])
-            v = np.array([v0, v1, v2, v3])
-        else:
-            x = np.array(position, dtype=float)
-            v = np.array(velocity, dtype=float)
-        self._position, self._velocity = x, v
-        return x, v
+            xs = [x0 + v0 * dt, x1 + v1 * dt, x2 + v2 * dt, x3 + v3 * dt]
+            vs = [v0, v1, v2, v3]
+            self._position, self._velocity = xs, vs
+            return np.array(xs), np.array(vs)
+        # No limit acted: the law's own state, kept bit for bit (the law makes new arrays
+        # every tick, so these are not shared with anything that changes them).
+        self._position, self._velocity = position.tolist(), law_velocity
+        return position, velocity

@@ -134,22 +134,42 @@ class SafetySupervisor:
         self._over_force = False
         self._invalid_since: float | None = None
         self._check: SensorCheck | None = None
+        self._tare_text = self._tare_detail  # made once, not every tick
+        self._sensor_flags = [
+            self.flags[name]
+            for name in (
+                "sensor_nan",
+                "sensor_stuck",
+                "sensor_dropout",
+                "sensor_spike",
+                "sensor_bias",
+                "sensor_bad_tare",
+            )
+        ]
+        self._sensor_quiet = True
+        self._fading = False
 
     # ------------------------------------------------------------------ sensor
     def measure(self, time_s: float, raw: Vector, taring: bool) -> SensorCheck:
         """Check the reading (see :class:`SensorMonitor`); log its faults."""
         check = self.sensor.check(time_s, raw, taring)
         self._check = check
+        if self._sensor_quiet and check.valid and not check.spike and check.bias_n == 0.0:
+            # The usual tick: nothing flagged now, no sensor episode open (every flag is
+            # already inactive), so there is nothing to update.
+            return check
         f = self.flags
         f["sensor_nan"].update(time_s, check.non_finite)
         f["sensor_stuck"].update(time_s, check.stuck)
         f["sensor_dropout"].update(time_s, check.dropout)
         f["sensor_spike"].update(time_s, check.spike)
-        f["sensor_bias"].update(time_s, check.bias_n > 0.0, lambda: f"{check.bias_n:.1f} N")
-        f["sensor_bad_tare"].update(
-            time_s, check.bad_tare, lambda: f"tare {self.sensor.tare.tolist()}"
-        )
+        f["sensor_bias"].update(time_s, check.bias_n > 0.0, "{:.1f} N", check.bias_n)
+        f["sensor_bad_tare"].update(time_s, check.bad_tare, self._tare_text)
+        self._sensor_quiet = not any(flag.episode for flag in self._sensor_flags)
         return check
+
+    def _tare_detail(self) -> str:
+        return f"tare {self.sensor.tare.tolist()}"
 
     # ------------------------------------------------------------------ engagement
     def engage(
@@ -174,6 +194,7 @@ class SafetySupervisor:
         if small and abs(float(fade[3])) < 0.5 * self.params.fade_min_n:
             fade[:] = 0.0
         self._fade_force = fade
+        self._fading = bool(fade.any())
         self.desired_limiter.reset(DesiredTrajectory.at_rest(position))
 
     # ------------------------------------------------------------------ mode
@@ -188,18 +209,16 @@ class SafetySupervisor:
     ) -> bool:
         """Choose this tick's mode; True when the planners must restart from X (re-engaging)."""
         p = self.params
-        f = check.force
-        horizontal = math.hypot(float(f[0]), float(f[1]))
+        f0, f1, f2, f3 = check.force.tolist()
+        horizontal = math.hypot(f0, f1)
         if self._over_force:
-            self._over_force = (
-                horizontal > p.force_release_n or abs(float(f[3])) > 0.67 * p.torque_limit_nm
-            )
+            self._over_force = horizontal > p.force_release_n or abs(f3) > 0.67 * p.torque_limit_nm
         else:
-            self._over_force = horizontal > p.force_limit_n or abs(float(f[3])) > p.torque_limit_nm
+            self._over_force = horizontal > p.force_limit_n or abs(f3) > p.torque_limit_nm
         loaded = (
             self._share < 1.0
             and math.isfinite(self._weight_n)
-            and float(f[2]) > p.release_load_fraction * self._weight_n
+            and f2 > p.release_load_fraction * self._weight_n
         )
         if not loaded:
             self._loaded_since = None
@@ -231,8 +250,8 @@ class SafetySupervisor:
         else:
             wanted = SafetyMode.ENGAGED
         flags = self.flags
-        flags["safety_force_limit"].update(time_s, self._over_force, lambda: f"{horizontal:.1f} N")
-        flags["partner_released"].update(time_s, released, lambda: f"Fz {float(f[2]):.1f} N")
+        flags["safety_force_limit"].update(time_s, self._over_force, "{:.1f} N", horizontal)
+        flags["partner_released"].update(time_s, released, "Fz {:.1f} N", f2)
         flags["walking_failure"].update(time_s, failed)
         flags["input_lost"].update(time_s, leading and not joystick.connected)
         restart = False
@@ -245,7 +264,7 @@ class SafetySupervisor:
             if time_s - self._clear_since >= p.recover_s:
                 self.mode = SafetyMode.ENGAGED
                 self._clear_since = None
-                self._reengage(time_s, position, f)
+                self._reengage(time_s, position, check.force)
                 self.events.append(SafetyEvent(time_s, "reengaged", True, "bumpless"))
                 restart = True
         return restart
@@ -266,10 +285,7 @@ class SafetySupervisor:
 
     def law_force(self, time_s: float, force: Vector) -> Vector:
         """The force fed to the law: the one present at engagement faded in over a ramp."""
-        if self.mode != SafetyMode.ENGAGED:
-            self._fade = 0.0
-            return force
-        if not self._fade_force.any():
+        if not self._fading or self.mode != SafetyMode.ENGAGED:
             self._fade = 0.0
             return force
         s = min(max((time_s - self._engaged_at) / self.params.engage_ramp_s, 0.0), 1.0)
@@ -277,6 +293,8 @@ class SafetySupervisor:
         weight = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
         self._fade = 1.0 - weight
         if weight >= 1.0:
+            # Over until the next (re-)engagement.
+            self._fading = False
             return force
         return force - self._fade * self._fade_force
 
@@ -291,7 +309,7 @@ class SafetySupervisor:
         flags = self.flags
         flags["safety_speed_limit"].update(time_s, m.speed)
         flags["safety_accel_limit"].update(time_s, m.acceleration and not hold)
-        flags["safety_reach_limit"].update(time_s, m.reach, lambda: f"{m.reach_m:.2f} m")
+        flags["safety_reach_limit"].update(time_s, m.reach, "{:.2f} m", m.reach_m)
         return x, v
 
     def start_hold(self, position: Vector) -> None:

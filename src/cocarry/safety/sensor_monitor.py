@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 from cocarry.safety.safety_parameters import SafetyParameters
 
 Vector = NDArray[np.float64]
+_ZEROS = [0.0, 0.0, 0.0, 0.0]
 
 
 @dataclass(slots=True)
@@ -87,6 +88,7 @@ class SensorMonitor:
             else -math.expm1(-2.0 * math.pi * sensor_cutoff_hz * period_s)
         )
         self.tare = np.zeros(4)
+        self._tare_values = (0.0, 0.0, 0.0, 0.0)
         self.bias = np.zeros(4)
         self._tare_sum = np.zeros(4)
         self._tare_count = 0
@@ -127,7 +129,7 @@ class SensorMonitor:
         if len(values) != 4 or not math.isfinite(values[0] + values[1] + values[2] + values[3]):
             self._previous = None
             return self._verdict(False, non_finite=True)
-        if values == [0.0, 0.0, 0.0, 0.0]:
+        if values == _ZEROS:
             # Exact zeros on every axis: no real sensor with noise reads that (a dropout).
             self._previous = None
             return self._verdict(False, dropout=True)
@@ -139,21 +141,23 @@ class SensorMonitor:
         if self._same + 1 >= self._stuck_ticks:
             self._previous = None
             return self._verdict(False, stuck=True)
-        reading = np.array(values)
         if taring:
-            self._tare_sum += reading
+            self._tare_sum += np.array(values)
             self._tare_count += 1
         elif not self._tared:
             self._finish_tare()
         if self.bad_tare:
             return self._verdict(False)
-        force = reading - self.tare
+        # Plain floats: at control rate, cheaper than numpy on four numbers.
+        t0, t1, t2, t3 = self._tare_values
+        f0, f1, f2, f3 = values[0] - t0, values[1] - t1, values[2] - t2, values[3] - t3
         if not taring:
-            self._steps(time_s, float(force[0]), float(force[1]))
+            self._steps(time_s, f0, f1)
             bx, by = self._filtered
-            force[0] -= bx
-            force[1] -= by
-        if math.hypot(float(force[0]), float(force[1])) > p.plausible_max_n and not taring:
+            f0 -= bx
+            f1 -= by
+        force = np.array([f0, f1, f2, f3])
+        if not taring and math.hypot(f0, f1) > p.plausible_max_n:
             # No one carrying a table pushes this hard: a sensor fault, whatever its length.
             # Bridged by the last good value like a spike, then invalid.
             if self._implausible_since is None:
@@ -185,6 +189,8 @@ class SensorMonitor:
         if abs(offset[3]) < 0.2 * p.tare_min_n:
             offset[3] = 0.0
         self.tare = offset
+        t0, t1, t2, t3 = offset.tolist()
+        self._tare_values = (t0, t1, t2, t3)
 
     def _steps(self, time_s: float, fx: float, fy: float) -> None:
         """Update the bias estimate from this tick's tared horizontal reading (fx, fy) [N]."""
@@ -220,9 +226,8 @@ class SensorMonitor:
         ix = self._accepted[0] + self._pending[0]
         iy = self._accepted[1] + self._pending[1]
         gx, gy = self._filtered
-        self._filtered = (gx + a * (ix - gx), gy + a * (iy - gy))
-        bx, by = self._accepted
-        self.bias[0], self.bias[1] = bx, by
+        if ix or iy or gx or gy:
+            self._filtered = (gx + a * (ix - gx), gy + a * (iy - gy))
 
     def _judge(self, time_s: float, fx: float, fy: float) -> None:
         """Decide what the step being compensated is, once it has lasted ``spike_max_s``."""
@@ -244,6 +249,7 @@ class SensorMonitor:
             if math.hypot(ax, ay) < p.spike_return_n:
                 ax = ay = 0.0
             self._accepted = (ax, ay)
+            self.bias[0], self.bias[1] = ax, ay
         else:
             # The reading moved on after the step: the interaction changed; used as read.
             self.real_steps += 1

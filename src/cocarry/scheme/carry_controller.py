@@ -146,6 +146,18 @@ class CarryController:
             self._have_force = True
         return self._last_force
 
+    def _starting(self, time_s: float, force: Vector, usable: bool) -> bool:
+        """The start-up, shared by both ticks: True while the hands hold the object still
+        (its vertical force, when ``usable``, feeds the mass estimate); at its end the law
+        engages (:meth:`_start`) and False is returned."""
+        p = self.params
+        if time_s < p.startup_s - 1e-9:
+            if usable and time_s < p.mass_estimation_s - 1e-9:
+                self.mass_estimator.add(float(force[2]))
+            return True
+        self._start(time_s)
+        return False
+
     def _start(self, time_s: float) -> None:
         mass = self.mass_estimator.estimate()
         if self.params.mass_estimated_holding == "share":
@@ -182,13 +194,8 @@ class CarryController:
         if self.safety is not None:
             return self._step_supervised(self.safety, time_s, force_measured, joystick, legs)
         force = self._guard(force_measured, time_s)
-        if not self.running:
-            if time_s < self.params.startup_s - 1e-9:
-                estimating = time_s < self.params.mass_estimation_s - 1e-9
-                if estimating and self._have_force and not self._fault:
-                    self.mass_estimator.add(float(force[2]))
-                return self._output(force, None, np.zeros(3), "startup")
-            self._start(time_s)
+        if not self.running and self._starting(time_s, force, self._have_force and not self._fault):
+            return self._output(force, None, np.zeros(3), "startup")
         planned = self._plan(time_s, force, joystick)
         d = planned.trajectory
         self._schedule_gains(time_s, planned, d, force)
@@ -243,11 +250,8 @@ class CarryController:
         force = check.force
         self._fault = not check.valid
         if not self.running:
-            if time_s < p.startup_s - 1e-9:
-                if estimating and check.valid:
-                    self.mass_estimator.add(float(force[2]))
+            if self._starting(time_s, force, check.valid):
                 return self._output(force, None, np.zeros(3), "startup")
-            self._start(time_s)
             safety.engage(time_s, self.initial_pose, force, self.mass_estimate_kg, p.share)
         s = self.law.state
         leading = self.roles.role == Role.LEADER

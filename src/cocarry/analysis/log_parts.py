@@ -8,7 +8,6 @@ a run that was killed into the ``log.parquet`` every reader expects.
 
 from __future__ import annotations
 
-import os
 import shutil
 from collections.abc import Mapping
 from pathlib import Path
@@ -17,6 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from cocarry.analysis.atomic_write import replace_atomically
 from cocarry.analysis.log_schema import NUMERIC_NAMES, TEXT_NAMES
 from cocarry.analysis.run_log import load_log, save_log
 from cocarry.errors import LogFormatError
@@ -34,10 +34,7 @@ def write_part(folder: Path, index: int, frame: pd.DataFrame, metadata: Mapping[
     """Write one part atomically (a temporary name in the same folder, then a rename)."""
     path = part_path(folder, index)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    save_log(frame, tmp, metadata)
-    os.replace(tmp, path)
-    return path
+    return replace_atomically(path, lambda tmp: save_log(frame, tmp, metadata))
 
 
 def has_parts(folder: Path) -> bool:
@@ -78,9 +75,7 @@ def join_parts(folder: Path, extra: Mapping[str, Any] | None = None) -> Path | N
         joined[name] = pd.Categorical(joined[name].astype(str))
     metadata.pop("cocarry_schema", None)
     metadata.update(extra or {})
-    tmp = folder / (LOG_NAME + ".tmp")
-    save_log(joined, tmp, metadata)
-    os.replace(tmp, target)
+    replace_atomically(target, lambda tmp: save_log(joined, tmp, metadata))
     shutil.rmtree(folder / PARTS, ignore_errors=True)
     return target
 

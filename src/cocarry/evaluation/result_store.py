@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
+from cocarry.analysis.atomic_write import replace_atomically, write_text_atomically
 from cocarry.errors import CocarryError
 
 MANIFEST = "evaluation.json"
@@ -50,13 +50,8 @@ class ResultStore:
         """Store one finished row durably."""
         self.rows_folder.mkdir(parents=True, exist_ok=True)
         path = self.path(row["split"], int(row["episode"]), row["follower"])
-        tmp = path.with_suffix(".tmp")
-        with tmp.open("w", encoding="utf-8") as handle:
-            json.dump({k: _clean(v) for k, v in row.items()}, handle)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-        return path
+        text = json.dumps({k: _clean(v) for k, v in row.items()})
+        return write_text_atomically(path, text)
 
     def done(self) -> set[tuple[int, str]]:
         """(episode, follower) of every stored row."""
@@ -99,9 +94,7 @@ class ResultStore:
                 for r in rows
             ]
         frame = pd.DataFrame(rows)
-        tmp = path.with_suffix(".tmp")
-        frame.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
+        replace_atomically(path, lambda tmp: frame.to_parquet(tmp, index=False))
         return frame
 
     def read_manifest(self) -> dict[str, Any] | None:
@@ -112,7 +105,4 @@ class ResultStore:
 
     def write_manifest(self, manifest: dict[str, Any]) -> None:
         self.folder.mkdir(parents=True, exist_ok=True)
-        path = self.folder / MANIFEST
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
-        os.replace(tmp, path)
+        write_text_atomically(self.folder / MANIFEST, json.dumps(manifest, indent=2) + "\n")

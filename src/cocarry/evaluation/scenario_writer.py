@@ -8,11 +8,11 @@ scenario.
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from cocarry.analysis.atomic_write import write_text_atomically
 from cocarry.evaluation.segment_label import SegmentLabel
 from cocarry.parameters import Parameters
 from cocarry.scenario.scenario import Scenario
@@ -99,7 +99,4 @@ def label_comments(labels: Sequence[SegmentLabel]) -> list[str]:
 def write_scenario(scenario: Scenario, path: Path, header: Sequence[str] = ()) -> Path:
     """Write the scenario to ``path`` atomically (a reader never sees half a file)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(scenario_toml(scenario, header), encoding="utf-8")
-    os.replace(tmp, path)
-    return path
+    return write_text_atomically(path, scenario_toml(scenario, header))

@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from cocarry.analysis.atomic_write import replace_atomically, write_text_atomically
+from cocarry.analysis.controller_row import CONTROLLER_COLUMNS, controller_values
 from cocarry.analysis.log_parts import rows_to_frame
 from cocarry.analysis.run_folder import RunFolder
 from cocarry.analysis.run_log import save_log
@@ -138,18 +139,7 @@ def _row(
     time_s: float, out: ControllerOutput, mass: float, joystick: JoystickState
 ) -> dict[str, float | str]:
     row: dict[str, float | str] = {"t": time_s, "mass_estimate": mass}
-    d = out.desired
-    for prefix, values in (
-        ("X", out.position),
-        ("dX", out.velocity),
-        ("Xd", d.position),
-        ("dXd", d.velocity),
-        ("ddXd", d.acceleration),
-        ("X0", out.equilibrium),
-        ("F", out.force_used),
-    ):
-        for axis, value in zip(("x", "y", "z", "yaw"), values.tolist(), strict=True):
-            row[f"{prefix}_{axis}"] = value
+    row.update(zip(CONTROLLER_COLUMNS, controller_values(out), strict=True))
     for name, value in zip(
         ("V_frontal", "V_lateral", "V_angular"), out.template.tolist(), strict=True
     ):

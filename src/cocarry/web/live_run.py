@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import queue
 import threading
 import time
 from collections.abc import Callable
@@ -64,7 +65,12 @@ class LiveRun:
         self._leadership_held = False
         self.last_state = JoystickState(connected=False)
         self.log = self._log_factory(self.scenario, self.mode)
-        self._closing: list[threading.Thread] = []
+        # Finished runs' logs are closed by one long-lived thread: starting a thread per Reset
+        # waits for it to be scheduled, on the event loop.
+        self._to_close: queue.Queue[SessionLog | None] = queue.Queue()
+        self._closer = threading.Thread(target=self._close_logs, name="close-session-logs")
+        self._closer.daemon = True
+        self._closer.start()
         #: True while a reload builds the new simulation in a worker thread.
         self.loading = False
         self.session.load(self.scenario, self.mode)
@@ -142,10 +148,11 @@ class LiveRun:
         self.running = False  # no step, no log row while the session is rebuilt
         self.loading = True
         try:
-            await asyncio.to_thread(self._load_session, *target)
+            # The new run's log is made there too: its folder and files are disk work.
+            log = await asyncio.to_thread(self._prepare_run, *target)
         finally:
             self.loading = False
-        self._start_new_run(*target)
+        self._start_new_run(*target, log)
 
     def reload(self, scenario: str, mode: str) -> None:
         """Reset the simulation (paused) with a scenario and mode; a new run log starts."""
@@ -158,12 +165,17 @@ class LiveRun:
         except CocarryError as exc:
             raise InvalidMessage(str(exc)) from None
 
-    def _start_new_run(self, scenario: str, mode: str) -> None:
+    def _prepare_run(self, scenario: str, mode: str) -> SessionLog:
+        """The new simulation and the new run's log (both built off the event loop)."""
+        self._load_session(scenario, mode)
+        return self._log_factory(scenario, mode)
+
+    def _start_new_run(self, scenario: str, mode: str, log: SessionLog | None = None) -> None:
         self._close_in_background(self.log)
         self.scenario, self.mode = scenario, mode
         self.running = False
         self.keyboard.reset()
-        self.log = self._log_factory(scenario, mode)
+        self.log = log if log is not None else self._log_factory(scenario, mode)
         self._robot_leads = self.session.robot_leads
         logger.info("loaded scenario %r in %s mode", scenario, mode)
 
@@ -205,18 +217,25 @@ class LiveRun:
     def close(self) -> None:
         """Close the run log and the session; wait for the logs closing in the background."""
         self.log.close()
-        for thread in self._closing:
-            thread.join()
-        self._closing.clear()
+        if self._closer.is_alive():
+            self._to_close.put(None)
+            self._closer.join()
         self.session.close()
 
     def _close_in_background(self, log: SessionLog) -> None:
         """Close a finished run's log off the event loop: joining its parts can take seconds,
         and the real-time loop must not miss a tick for it."""
-        self._closing = [t for t in self._closing if t.is_alive()]
-        thread = threading.Thread(target=log.close, name="close-session-log", daemon=True)
-        thread.start()
-        self._closing.append(thread)
+        self._to_close.put(log)
+
+    def _close_logs(self) -> None:
+        while True:
+            log = self._to_close.get()
+            if log is None:
+                return
+            try:
+                log.close()
+            except Exception:  # a log that cannot be closed must not stop the next ones
+                logger.exception("closing a finished run's log failed")
 
     def _set_robot_leads(self, robot_leads: bool) -> None:
         if robot_leads == self.session.robot_leads:

@@ -17,6 +17,9 @@ from typing import Any
 from cocarry.analysis.log_parts import LOG_NAME, PARTS, join_parts, rows_to_frame, write_part
 from cocarry.web.session_log import SessionLog
 
+#: How much lower than the server the child joining a closed log runs (POSIX niceness).
+_JOIN_NICENESS = 10
+
 logger = logging.getLogger(__name__)
 
 __all__ = ["LOG_NAME", "PARTS", "ParquetSessionLog", "join_parts", "recover_logs"]
@@ -29,7 +32,8 @@ class ParquetSessionLog(SessionLog):
 
     Each part is a complete log in the schema of :mod:`cocarry.analysis.log_schema` (written to
     a temporary name, then renamed), written by a background thread so the real-time loop never
-    waits on the disk. Events go to ``events.jsonl`` at once. :meth:`close` writes the rows
+    waits on the disk. Events go to ``events.jsonl`` through the same thread, flushed to disk
+    as they come (within milliseconds, never on the caller's thread). :meth:`close` writes rows
     still buffered, joins the parts into ``<run>/log.parquet`` (what ``cocarry plot`` reads)
     and removes them. If the server is killed, the parts stay; :func:`recover_logs` (run by
     ``cocarry serve`` at start, or by hand) joins them: at most the last chunk (1 s) is lost.
@@ -40,7 +44,8 @@ class ParquetSessionLog(SessionLog):
         chunk_rows: Rows per part (200: one second at 200 Hz).
         join_in_subprocess: Join the parts in a child process at close: the join of a long
             run is seconds of pandas work that would otherwise take the live loop's
-            interpreter lock (the live server sets it).
+            interpreter lock (the live server sets it). The child runs at a lower CPU
+            priority (niceness +10), so it does not take a core from the live loop either.
     """
 
     def __init__(
@@ -61,7 +66,8 @@ class ParquetSessionLog(SessionLog):
         self._closed = False
         self._events_written = 0
         self._events = (self.folder / EVENTS).open("a", encoding="utf-8")
-        self._queue: queue.Queue[list[Mapping[str, float | str]] | None] = queue.Queue()
+        # Rows (a list: one part), event lines (a str) or None (the end), in order.
+        self._queue: queue.Queue[list[Mapping[str, float | str]] | str | None] = queue.Queue()
         self._writer = threading.Thread(target=self._write_parts, daemon=True)
         self._writer.start()
 
@@ -98,10 +104,10 @@ class ParquetSessionLog(SessionLog):
         if self._closed:
             return
         record = {"t": time_s, "event": kind, "detail": detail, "wall_time": time.time()}
-        self._events.write(json.dumps(record) + "\n")
+        # Written and flushed to disk by the writer thread: an fsync on a busy disk takes
+        # milliseconds, which the live loop (the caller) cannot spare.
+        self._queue.put(json.dumps(record) + "\n")
         self._events_written += 1
-        self._events.flush()
-        os.fsync(self._events.fileno())
 
     def close(self) -> None:
         if self._closed:
@@ -115,7 +121,7 @@ class ParquetSessionLog(SessionLog):
         self._events.close()
         if self.join_in_subprocess:
             child = multiprocessing.get_context("spawn").Process(
-                target=join_parts, args=(self.folder,), name="join-session-log"
+                target=_join_at_low_priority, args=(self.folder,), name="join-session-log"
             )
             child.start()
             child.join()
@@ -132,11 +138,25 @@ class ParquetSessionLog(SessionLog):
 
     def _write_parts(self) -> None:
         while True:
-            rows = self._queue.get()
-            if rows is None:
+            item = self._queue.get()
+            if item is None:
                 return
-            write_part(self.folder, self._parts, rows_to_frame(rows), self.metadata)
+            if isinstance(item, str):
+                self._events.write(item)
+                self._events.flush()
+                os.fsync(self._events.fileno())
+                continue
+            write_part(self.folder, self._parts, rows_to_frame(item), self.metadata)
             self._parts += 1
+
+
+def _join_at_low_priority(folder: Path) -> None:
+    """The child process's work: join the parts, at a low CPU priority. Its start (importing
+    pandas and pyarrow) and the join are a second of CPU that would otherwise compete with the
+    live loop for the machine's cores."""
+    if hasattr(os, "nice"):
+        os.nice(_JOIN_NICENESS)
+    join_parts(folder)
 
 
 def recover_logs(root: Path) -> list[Path]:

@@ -84,11 +84,11 @@ def test_reset_closes_the_old_log_off_the_event_loop_and_close_waits_for_it(sess
 
     run = LiveRun(session, WebParameters(port=0), factory)
     run.on_command(CommandMessage("reset", None))
-    # The reset returned while the old log is still closing, in its own thread.
+    # The reset returned while the old log is still closing, in the closer thread.
     assert len(logs) == 2 and logs[0].closed_in is None
     run.tick()
     logs[0].release.set()
     logs[1].release.set()
     run.close()
-    assert logs[0].closed_in == "close-session-log"
+    assert logs[0].closed_in == "close-session-logs"
     assert logs[1].closed_in == threading.current_thread().name

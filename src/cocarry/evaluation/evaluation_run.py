@@ -35,6 +35,8 @@ from cocarry.evaluation.result_store import ResultStore
 from cocarry.evaluation.scenario_writer import label_comments, write_scenario
 
 DEFAULT_FOLLOWERS = ("passive", "proactive", "oracle")
+#: What a manifest written before a key existed stands for (evaluations ran supervised).
+_BEFORE_THE_KEY: dict[str, Any] = {"safety": True}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -118,7 +120,7 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
             )
         if manifest is not None:
             for name, value in key.items():
-                if manifest.get(name) != value:
+                if manifest.get(name, _BEFORE_THE_KEY.get(name)) != value:
                     raise CocarryError(
                         f"--resume: {config.out} was evaluated with another {name} "
                         f"({manifest.get(name)!r}); use the same flags or another --out"

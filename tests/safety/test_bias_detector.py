@@ -107,3 +107,20 @@ def test_a_spike_steps_back_and_leaves_no_bias():
     assert checks[-1].bias_n == 0.0
     assert any(c.spike for c in checks)
     assert np.abs(used[int(4.0 / PERIOD) :] - truth[int(4.0 / PERIOD) :]).max() < 3.0
+
+
+def test_a_slow_drift_is_the_known_limit_never_mistaken_for_steps():
+    # 30 N over 20 s (0.0075 N per tick) is never a step of the sensor's input: it is neither
+    # flagged nor compensated (docs/safety.md: it cannot be told from the partner's force),
+    # and the noise of the drifting reading triggers no false step either.
+    sensor = _sensor(5)
+    monitor = SensorMonitor(SafetyParameters(), PERIOD, CUTOFF_HZ)
+    checks = []
+    for k in range(int(22.0 / PERIOD)):
+        t = k * PERIOD
+        drift = 30.0 * min(max((t - 2.0) / 20.0, 0.0), 1.0)
+        sensor.push(_push(t) + np.array([0.0, drift, 0.0, 0.0]))
+        checks.append(monitor.check(t, sensor.read(), taring=t < 1.0))
+    assert not any(c.spike for c in checks)
+    assert checks[-1].bias_n == 0.0
+    assert checks[-1].force[1] > 25.0  # the drift reaches the law as it is

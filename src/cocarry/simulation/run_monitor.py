@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from cocarry.analysis.controller_row import controller_values
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.devices.input_device import InputDevice
 from cocarry.devices.joystick_text import joystick_text
@@ -169,12 +170,14 @@ class RunMonitor:
         (e.g. ``PARTNER_HOLD_COLUMNS``), in its order.
         """
         # One list per row, built from the arrays' ``tolist`` and plain floats: at control
-        # rate, this is cheaper than any per-value conversion.
-        d = out.desired
-        position = out.position.tolist()
-        velocity = out.velocity.tolist()
-        desired_velocity = d.velocity.tolist()
-        force = out.force_used.tolist()
+        # rate, this is cheaper than any per-value conversion. The controller's 28 columns come
+        # first, from the mapping the bag replay shares (X, dX, Xd, dXd, ddXd, X0, F).
+        values: list[float] = [time_s]
+        values += controller_values(out)
+        position = values[1:5]
+        velocity = values[5:9]
+        desired_velocity = values[13:17]
+        force = values[25:29]
         wrench = (
             partner_wrench.tolist() if isinstance(partner_wrench, np.ndarray) else partner_wrench
         )
@@ -183,14 +186,6 @@ class RunMonitor:
         vx, vy = velocity[0], velocity[1]
         hx, hy = float(wrench[0]), float(wrench[1])
         v_frontal = cf * vx + sf * vy
-        values: list[float] = [time_s]
-        values += position
-        values += velocity
-        values += d.position.tolist()
-        values += desired_velocity
-        values += d.acceleration.tolist()
-        values += out.equilibrium.tolist()
-        values += force
         # The host's own signals: numpy arrays or lists of floats.
         values += true_wrench.tolist() if isinstance(true_wrench, np.ndarray) else true_wrench
         values += wrench

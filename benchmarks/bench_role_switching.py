@@ -29,6 +29,12 @@ from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from cocarry.simulation.human.handover_partner import HandoverEvent, HandoverPartner
 
 
+def goal_centre(scenario):
+    """Where the hand-over partner nudges the table: the goal's centre."""
+    lo, hi = scenario.goal.min_corner, scenario.goal.max_corner
+    return (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
+
+
 def with_arbiter(scenario):
     roles = dataclasses.replace(
         scenario.roles,
@@ -51,6 +57,7 @@ def handover_run(events: tuple[HandoverEvent, ...], seed: int) -> dict[str, floa
         scenario.table.mass_kg,
         scenario.control.period_s,
         rng,
+        goal_xy=goal_centre(scenario),
     )
     sim = DyadSimulator(scenario, seed=seed, partner=partner)
     sim.run()

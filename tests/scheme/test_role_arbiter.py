@@ -24,6 +24,13 @@ from cocarry.scheme.role_manager import RoleManager
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from cocarry.simulation.human.handover_partner import HandoverEvent, HandoverPartner
 
+
+def goal_centre(scenario):
+    """Where the hand-over partner nudges the table: the goal's centre."""
+    lo, hi = scenario.goal.min_corner, scenario.goal.max_corner
+    return (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
+
+
 HAND_OVER, TAKE_BACK = 16.0, 24.0
 
 
@@ -50,6 +57,7 @@ def take_back_run():
         scenario.table.mass_kg,
         scenario.control.period_s,
         np.random.default_rng(0),
+        goal_xy=goal_centre(scenario),
     )
     sim = DyadSimulator(scenario, seed=0, partner=partner)
     sim.run()

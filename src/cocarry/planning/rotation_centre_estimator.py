@@ -47,6 +47,30 @@ class RotationCentreParameters(Parameters):
     max_offset_m: float = param(
         1.2, "m", "largest distance of the centre ahead of X (the table's length)", ge=0.0
     )
+    heading_lag_s: float = param(
+        2.0,
+        "s",
+        "centred follower: the heading X has turned away from Xd counts as a yaw rate of "
+        "lag / heading_lag_s in its cues and its V (a slow turn the velocity cue misses)",
+        gt=0.0,
+        le=60.0,
+    )
+    frontal_lag_s: float = param(
+        4.0,
+        "s",
+        "centred follower: on a self-transition of a walking primitive, V's frontal speed "
+        "gains the frontal offset of X from Xd over frontal_lag_s (the paper keeps the "
+        "offset, and its spring force, for the whole walk)",
+        gt=0.0,
+    )
+    lateral_lag_s: float = param(
+        60.0,
+        "s",
+        "centred follower: the sideways offset of the centre from Xd's counts as a lateral "
+        "speed of offset / lateral_lag_s in its cues",
+        gt=0.0,
+        le=60.0,
+    )
 
 
 class RotationCentreEstimator:

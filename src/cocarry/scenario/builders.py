@@ -81,6 +81,10 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
         if p.rotation_centre.mode == "estimated":
             return CentredProactiveFollower(p.template, p.proactive, p.rotation_centre, period)
         return ProactiveFollower(p.template, p.proactive, period)
+    if kind == "centred":
+        # The proactive follower turning about the estimated centre, whatever the mode says.
+        centre = dataclasses.replace(p.rotation_centre, mode="estimated")
+        return CentredProactiveFollower(p.template, p.proactive, centre, period)
     if kind == "passive":
         return PassiveFollower()
     if kind == "adaptive":
@@ -176,7 +180,9 @@ def build_controller(
         def in_goal(pose: np.ndarray) -> bool:
             return goal.table_in_goal(float(pose[0]), float(pose[1]), float(pose[3]))
 
-        arbiter = RoleArbiter(scenario.roles.arbiter, in_goal)
+        lo, hi = scenario.goal.min_corner, scenario.goal.max_corner
+        centre = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
+        arbiter = RoleArbiter(scenario.roles.arbiter, in_goal, centre)
     safety = None
     if scenario.safety.enabled:
         walking = scenario.walking.pattern_generator if scenario.walking.enabled else None

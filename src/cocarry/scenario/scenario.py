@@ -34,7 +34,7 @@ from cocarry.world.door import Door
 from cocarry.world.goal_region import GoalRegion
 from cocarry.world.wall import Wall
 
-FOLLOWERS = ("proactive", "passive", "oracle", "adaptive", "learned")
+FOLLOWERS = ("proactive", "passive", "oracle", "adaptive", "learned", "centred")
 
 
 @dataclass(frozen=True)

@@ -13,9 +13,18 @@ Cues (the partner's force is what the robot measures at X, the interaction):
   then the follower has guessed Stop for ``idle_s`` and the force stayed below
   ``relaxed_force_n`` (the torque below ``relaxed_torque_nm``) all that time: the partner
   neither leads nor holds the table against the robot (a leader who pauses with an offset
-  keeps a co-contraction force); and the table is not already in the goal;
+  keeps a co-contraction force); and, over that window, the partner has nudged the table
+  towards the goal: the mean of its push, read as ``-F`` (at rest the robot's force balances
+  it), along the unit vector u from X to the goal's centre,
+
+      (1 / idle_s) * integral over the window of (-F_xy) . u  >=  handover_push_n,
+
+  a relaxed pause with no nudge (a leader who stops to think) is not a hand-over; and the
+  table is not already in the goal. A window that ends without the nudge starts again;
 - resistance: leading, the force the robot must apply exceeds ``resist_force_n`` for
   ``resist_s`` (the partner holds back or pulls elsewhere).
+
+The leadership key's press is the role manager's (its rising edge, ``last_key_press_s``).
 """
 
 from __future__ import annotations
@@ -28,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from cocarry.devices.joystick_state import Button, JoystickState
+from cocarry.devices.joystick_state import JoystickState
 from cocarry.parameters import Parameters, param
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.primitive import Primitive
@@ -54,6 +63,14 @@ class RoleArbiterParameters(Parameters):
     )
     relaxed_torque_nm: float = param(
         1.0, "N.m", "largest torque about z of a relaxed partner", gt=0.0, le=100.0
+    )
+    handover_push_n: float = param(
+        0.6,
+        "N",
+        "mean push of a relaxed partner towards the goal over the idle window that hands the "
+        "lead over (0: any relaxed pause hands over)",
+        ge=0.0,
+        le=100.0,
     )
     resist_force_n: float = param(
         12.0, "N", "horizontal force of a partner who resists the robot's lead", gt=0.0, le=500.0
@@ -81,16 +98,23 @@ class RoleArbiter:
     Args:
         params: Thresholds and times.
         in_goal: Whether the table at X (x, y, z, yaw) is already in the goal.
+        goal_xy: The goal's centre (x, y) [m], the direction of a hand-over's nudge.
     """
 
-    def __init__(self, params: RoleArbiterParameters, in_goal: Callable[[Vector], bool]) -> None:
+    def __init__(
+        self,
+        params: RoleArbiterParameters,
+        in_goal: Callable[[Vector], bool],
+        goal_xy: tuple[float, float] = (0.0, 0.0),
+    ) -> None:
         self.params = params
         self.in_goal = in_goal
+        self.goal_xy = goal_xy
         self.events: list[RoleEvent] = []
         self._last_switch_s = -math.inf
-        self._key_s = -math.inf
-        self._key_was_down = False
         self._idle_since: float | None = None
+        self._push_sum = 0.0
+        self._push_ticks = 0
         self._resist_since: float | None = None
         self._partner_led = False
 
@@ -114,14 +138,21 @@ class RoleArbiter:
         position: Vector,
         force: Vector,
     ) -> None:
-        """One tick, after the role manager has applied the leadership key."""
+        """One tick, after the role manager has applied the leadership key.
+
+        Args:
+            time_s: Controller time [s].
+            joystick: The input device's state (the key's press is read from ``roles``).
+            roles: The role manager, switched here.
+            sample: The last Xd (where the next planner starts).
+            position: X (x, y, z, yaw), world frame [m, rad].
+            force: The robot's force on the object (fx, fy, fz, tau_z), world frame [N, N.m].
+        """
         p = self.params
-        down = joystick.connected and Button.LEADERSHIP in joystick.pressed
-        if down and not self._key_was_down:
-            self._key_s = time_s  # the key wins; the arbiter waits
-            self._idle_since = self._resist_since = None
-        self._key_was_down = down
-        if time_s - self._key_s < p.override_s or time_s - self._last_switch_s < p.min_role_s:
+        if time_s - roles.last_key_press_s < p.override_s:
+            self._idle_since = self._resist_since = None  # the key wins; the arbiter waits
+            return
+        if time_s - self._last_switch_s < p.min_role_s:
             return
         horizontal = math.hypot(float(force[0]), float(force[1]))
         if roles.role == Role.FOLLOWER and Role.LEADER in roles.planners:
@@ -139,8 +170,18 @@ class RoleArbiter:
                 return
             if self._idle_since is None:
                 self._idle_since = time_s
-            elif time_s - self._idle_since >= p.idle_s:
-                self._switch(roles, Role.LEADER, time_s, sample, "the partner handed over")
+                self._push_sum, self._push_ticks = 0.0, 0
+            gx = self.goal_xy[0] - float(position[0])
+            gy = self.goal_xy[1] - float(position[1])
+            norm = math.hypot(gx, gy)
+            if norm > 0.0:
+                self._push_sum -= (float(force[0]) * gx + float(force[1]) * gy) / norm
+            self._push_ticks += 1
+            if time_s - self._idle_since >= p.idle_s:
+                if self._push_sum / self._push_ticks >= p.handover_push_n:
+                    self._switch(roles, Role.LEADER, time_s, sample, "the partner handed over")
+                else:
+                    self._idle_since = None  # a pause, not a hand-over: watch a new window
         elif roles.role == Role.LEADER and Role.FOLLOWER in roles.planners:
             if horizontal < p.resist_force_n:
                 self._resist_since = None

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import math
 
 from cocarry.devices.joystick_state import Button, JoystickState
 from cocarry.planning.desired_trajectory import DesiredTrajectory
@@ -25,6 +26,9 @@ class RoleManager:
         self.planners = dict(planners)
         self.role = initial
         self._key_was_down = False
+        #: When the leadership key was last pressed (its rising edge) [s]; what the role
+        #: arbiter reads to stay silent after a press.
+        self.last_key_press_s = -math.inf
         self.switches: list[tuple[float, Role, Role]] = []
 
     @property
@@ -55,6 +59,7 @@ class RoleManager:
         """Toggle the role on a press (rising edge) of the leadership key."""
         down = state.connected and Button.LEADERSHIP in state.pressed
         if down and not self._key_was_down:
+            self.last_key_press_s = time_s
             target = Role.FOLLOWER if self.role == Role.LEADER else Role.LEADER
             self.set_role(target, time_s, last_sample)
         self._key_was_down = down

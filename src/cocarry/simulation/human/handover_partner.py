@@ -7,6 +7,10 @@ robot's role, and the script is the ground truth of who should lead:
 - until the first hand-over, it leads along its intention;
 - at a hand-over (``robot`` from ``time_s`` on) it stops leading and goes compliant: it
   follows with its following impedance, as it does when a joystick gives the robot the lead;
+  with a goal given, it first nudges the table towards the goal's centre: a push of
+  ``push_n`` along the unit vector from its grasp to the goal, for ``push_s``, on top of its
+  following force, its wrists cancelling the push's moment about the robot's hands (the
+  haptic "you go ahead" the role arbiter reads);
 - at a take-back (``partner``) it holds the table where it is, stiffly (it resists whatever
   the robot does); it then leads from there.
 """
@@ -15,10 +19,12 @@ from __future__ import annotations
 
 import bisect
 import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from cocarry.errors import InvalidParameter
 from cocarry.parameters import Parameters, param
@@ -28,6 +34,8 @@ from cocarry.scene.human_parameters import HumanParameters
 from cocarry.scheme.role import Role
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState
+
+Vector = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -49,6 +57,9 @@ class HandoverPartner(ImpedanceHuman):
         table_mass_kg: Table mass [kg].
         period_s: Control period [s].
         rng: Random generator.
+        goal_xy: Centre (x, y) of the goal [m] the hand-over nudges towards; None: no nudge.
+        push_n: The nudge's force [N].
+        push_s: The nudge's duration [s].
     """
 
     def __init__(
@@ -60,8 +71,16 @@ class HandoverPartner(ImpedanceHuman):
         table_mass_kg: float,
         period_s: float,
         rng: np.random.Generator,
+        goal_xy: tuple[float, float] | None = None,
+        push_n: float = 1.2,
+        push_s: float = 1.5,
     ) -> None:
         super().__init__(params, intention, table_length_m, table_mass_kg, period_s, rng)
+        if push_n < 0.0 or push_s < 0.0:
+            raise InvalidParameter("push_n, push_s", [push_n, push_s], "values >= 0")
+        self.goal_xy = goal_xy
+        self.push_n = push_n
+        self.push_s = push_s
         times = [e.time_s for e in events]
         if times != sorted(times):
             raise InvalidParameter("handover", times, "events in increasing time order")
@@ -79,6 +98,27 @@ class HandoverPartner(ImpedanceHuman):
         """Changes of who should lead in the script."""
         roles = [Role.FOLLOWER] + [self.true_leader(t) for t in self._times]
         return sum(a != b for a, b in itertools.pairwise(roles))
+
+    def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
+        wrench = super().step(time_s, grasp, robot_role)
+        if self.goal_xy is None or self._leading:
+            return wrench
+        i = bisect.bisect_right(self._times, time_s + 1e-9) - 1
+        if i >= 0 and time_s - self._times[i] < self.push_s:
+            gx = self.goal_xy[0] - float(grasp.pose[0])
+            gy = self.goal_xy[1] - float(grasp.pose[1])
+            norm = math.hypot(gx, gy)
+            if norm > 0.0:
+                wrench = wrench.copy()
+                px, py = self.push_n * gx / norm, self.push_n * gy / norm
+                wrench[0] += px
+                wrench[1] += py
+                # Both hands: the wrist cancels the push's moment about the robot's hands, so
+                # the nudge moves the table without turning it.
+                yaw = float(grasp.pose[3])
+                wrench[3] -= self.length * (math.cos(yaw) * py - math.sin(yaw) * px)
+                self._last_wrench = wrench
+        return wrench
 
     def intention_label(self, time_s: float) -> Primitive | None:
         if not self._leading:

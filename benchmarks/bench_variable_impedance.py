@@ -25,11 +25,11 @@ from cocarry.scenario import load_scenario, shipped_scenarios
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 
 
-def run_episode(scenario, scheduled: bool) -> dict[str, float]:
+def run_episode(scenario, scheduled: bool, follower: str = "proactive") -> dict[str, float]:
     if scheduled:
         vi = dataclasses.replace(scenario.variable_impedance, enabled=True)
         scenario = dataclasses.replace(scenario, variable_impedance=vi)
-    sim = DyadSimulator(scenario, follower="proactive")
+    sim = DyadSimulator(scenario, follower=follower)
     sim.run()
     frame = sim.frame()
     summary = summarize(frame, scenario.control.period_s)
@@ -54,6 +54,12 @@ def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=20, help="test-split episodes")
     parser.add_argument(
+        "--follower", default="proactive", help="the follower (proactive, adaptive, centred...)"
+    )
+    parser.add_argument(
+        "--split", default="test", choices=("train", "test"), help="population split"
+    )
+    parser.add_argument(
         "--shipped", action="store_true", help="the shipped scenarios instead of the test split"
     )
     args = parser.parse_args(argv)
@@ -61,15 +67,15 @@ def main(argv: list[str] | None = None) -> dict:
     if args.shipped:
         scenarios = [load_scenario(n) for n in shipped_scenarios()]
     else:
-        episodes = draw_episodes(load_population(None), "test", args.episodes, seed=0)
+        episodes = draw_episodes(load_population(None), args.split, args.episodes, seed=0)
         scenarios = [e.scenario for e in episodes]
     rows = []
     print(
         " episode              | constant: ok F_partner | scheduled: ok F_partner tank_min excess"
     )
     for scenario in scenarios:
-        a = run_episode(scenario, False)
-        b = run_episode(scenario, True)
+        a = run_episode(scenario, False, args.follower)
+        b = run_episode(scenario, True, args.follower)
         rows.append((a, b))
         print(
             f" {scenario.name:20s} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"

@@ -3,6 +3,12 @@
 import numpy as np
 import pytest
 
+from cocarry.planning.centred_proactive_follower import CentredProactiveFollower
+from cocarry.planning.desired_trajectory import DesiredTrajectory
+from cocarry.planning.planner import PlannerObservation
+from cocarry.planning.planner_parameters import FollowerParameters, TemplateParameters
+from cocarry.planning.primitive import Primitive
+from cocarry.planning.proactive_follower import ProactiveFollower
 from cocarry.planning.rotation_centre_estimator import (
     RotationCentreEstimator,
     RotationCentreParameters,
@@ -51,3 +57,36 @@ def test_the_estimate_stays_on_the_table():
     for _ in range(4000):
         est.update(-50.0, 0.5)
     assert est.offset_m == 0.0
+
+
+def _slow_turn(follower, rate=0.1, seconds=3.0):
+    """The partner turns the table at ``rate`` (under the paper's 0.15 rad/s motion
+    threshold) about X, with no force past the force thresholds; the primitives guessed."""
+    follower.start(0.0, DesiredTrajectory.at_rest(np.zeros(4)))
+    seen = set()
+    for k in range(int(seconds / PERIOD)):
+        t = k * PERIOD
+        position = np.array([0.0, 0.0, 0.0, rate * t])
+        velocity = np.array([0.0, 0.0, 0.0, rate])
+        follower.step(PlannerObservation(t, position, velocity, np.zeros(4)))
+        seen.add(follower.primitive)
+    return seen
+
+
+def test_the_centred_follower_reads_a_slow_turn_the_paper_misses():
+    template, thresholds = TemplateParameters(), FollowerParameters()
+    paper = ProactiveFollower(template, thresholds, PERIOD)
+    centre = RotationCentreParameters(mode="estimated")
+    centred = CentredProactiveFollower(template, thresholds, centre, PERIOD)
+    assert _slow_turn(paper) == {Primitive.STOP}
+    assert Primitive.TURN in _slow_turn(centred)
+    assert centred.heading_lag_rad < 0.3  # it turned with the partner, not 0.1 rad/s behind
+
+
+def test_the_centred_follower_is_selectable_by_name():
+    from cocarry.scenario import load_scenario
+    from cocarry.scenario.builders import build_follower
+
+    follower = build_follower(load_scenario("turn_in_place"), "centred", None)
+    assert isinstance(follower, CentredProactiveFollower)
+    assert follower.name == "centred"

@@ -116,15 +116,17 @@ def test_the_leadership_key_overrides_the_arbiter():
 def test_hysteresis_and_minimum_time_in_a_role():
     roles, follower, sample = _manager()
     params = RoleArbiterParameters(enabled=True, min_role_s=2.0, resist_s=0.35)
-    arbiter = RoleArbiter(params, lambda _: False)
+    arbiter = RoleArbiter(params, lambda _: False, goal_xy=(5.0, 0.0))
     follower.fsm.transition(Primitive.WALK, 0.0)
     arbiter.step(0.0, RELEASED, roles, sample, np.zeros(4), np.zeros(4))
     follower.fsm.transition(Primitive.STOP, 0.0)
+    # A relaxed partner nudging towards the goal (+x): the robot's force balances it.
+    nudge = np.array([-1.0, 0.0, 0.0, 0.0])
     t, k = 0.0, 0
-    while roles.role == Role.FOLLOWER:
+    while roles.role == Role.FOLLOWER and t < 10.0:
         k += 1
         t = k * 0.005
-        arbiter.step(t, RELEASED, roles, sample, np.zeros(4), np.zeros(4))
+        arbiter.step(t, RELEASED, roles, sample, np.zeros(4), nudge)
     assert t == pytest.approx(params.idle_s, abs=0.011)
     # A strong pull at once: no yield before min_role_s, then after resist_s.
     pull = np.array([30.0, 0.0, 0.0, 0.0])
@@ -145,3 +147,16 @@ def test_the_arbiter_needs_the_planner_leader():
     )
     with pytest.raises(InvalidParameter, match=r"roles\.arbiter\.enabled"):
         build_controller(dataclasses.replace(scenario, roles=roles), None)
+
+
+def test_a_relaxed_pause_without_a_nudge_is_not_a_hand_over():
+    roles, follower, sample = _manager()
+    arbiter = RoleArbiter(RoleArbiterParameters(enabled=True), lambda _: False, (5.0, 0.0))
+    follower.fsm.transition(Primitive.WALK, 0.0)
+    arbiter.step(0.0, RELEASED, roles, sample, np.zeros(4), np.zeros(4))
+    follower.fsm.transition(Primitive.STOP, 0.0)
+    away = np.array([1.0, 0.0, 0.0, 0.0])  # relaxed, but nudging away from the goal
+    for k in range(1, 1200):  # 6 s relaxed in Stop
+        force = np.zeros(4) if k < 600 else away
+        arbiter.step(k * 0.005, RELEASED, roles, sample, np.zeros(4), force)
+    assert roles.role == Role.FOLLOWER and arbiter.events == []

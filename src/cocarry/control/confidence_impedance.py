@@ -193,7 +193,8 @@ class ConfidenceImpedance:
         if primitive is None:
             k, b = self.nominal_k.copy(), self.nominal_b.copy()
         k = self.tank.limit_stiffness(self.law.stiffness, k, error)
-        self.law.set_gains(k, b)
+        if not (np.array_equal(k, self.law.stiffness) and np.array_equal(b, self.law.damping)):
+            self.law.set_gains(k, b)
         self._last_error_rate = rate
         self._last_force = port_force
         self._have_last = True

@@ -2,10 +2,16 @@
 
 The paper's K and B are constant (Table II). This law is the same per-axis rule, exactly
 discretised over a period for held inputs, whose K and B are set before each step by a gain
-schedule (:class:`cocarry.control.confidence_impedance.ConfidenceImpedance`).
+schedule (:class:`cocarry.control.confidence_impedance.ConfidenceImpedance`). A change of
+gains re-runs :class:`AdmittanceLaw`'s own set-up for the new K and B, keeping the state
+(X, dX), the inertia M and the last X0, so that the two laws can never compute their
+per-step factors differently.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -15,6 +21,15 @@ from cocarry.control.admittance_law import AdmittanceLaw
 from cocarry.errors import InvalidParameter
 
 Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class _AxisGains:
+    """K and B per axis (x, y, z, yaw): all that AdmittanceLaw's set-up reads of its gains
+    (``stiffness`` and ``damping``), without Table II's equal x and y."""
+
+    stiffness: Vector
+    damping: Vector
 
 
 class VariableAdmittanceLaw(AdmittanceLaw):
@@ -38,18 +53,8 @@ class VariableAdmittanceLaw(AdmittanceLaw):
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "4 finite K and 4 finite B")
         if np.any(k < 0.0) or np.any(b <= 0.0):
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "K >= 0 and B > 0")
+        gains, state, mass, x0 = self.gains, self.state, self.mass, self.last_equilibrium
+        AdmittanceLaw.__init__(self, cast(AdmittanceGains, _AxisGains(k, b)), self.period_s)
+        self.gains, self.state, self.last_equilibrium = gains, state, x0
+        self.set_mass(mass)
         self.stiffness, self.damping = k.copy(), b.copy()
-        self._k, self._b = k, b
-        rate = k / b
-        with np.errstate(divide="ignore", invalid="ignore"):
-            phi = np.where(rate > 0.0, -np.expm1(-rate * self.period_s) / rate, self.period_s)
-        self._gain_per_step = phi / b
-        self._inverse_k = np.where(k > 0.0, 1.0 / np.where(k > 0.0, k, 1.0), 0.0)
-        self._no_k = (k <= 0.0).astype(float)
-        self._inverse_b = 1.0 / b
-        self._k_list = k.tolist()
-        self._b_list = b.tolist()
-        self._gain_list = self._gain_per_step.tolist()
-        self._ib_list = self._inverse_b.tolist()
-        self._ik_list = self._inverse_k.tolist()
-        self._nk_list = self._no_k.tolist()

@@ -180,7 +180,10 @@ def build_controller(
         def in_goal(pose: np.ndarray) -> bool:
             return goal.table_in_goal(float(pose[0]), float(pose[1]), float(pose[3]))
 
-        lo, hi = scenario.goal.min_corner, scenario.goal.max_corner
+        region = scenario.goal
+        if region is None:  # a PathLeader is only built with a goal
+            raise InvalidParameter("goal", None, "a goal region: the role arbiter leads there")
+        lo, hi = region.min_corner, region.max_corner
         centre = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
         arbiter = RoleArbiter(scenario.roles.arbiter, in_goal, centre)
     safety = None

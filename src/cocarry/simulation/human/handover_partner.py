@@ -98,25 +98,31 @@ class HandoverPartner(ImpedanceHuman):
         roles = [Role.FOLLOWER] + [self.true_leader(t) for t in self._times]
         return sum(a != b for a, b in itertools.pairwise(roles))
 
-    def step(self, time_s: float, grasp: GraspState, robot_role: Role) -> Vector:
-        wrench = super().step(time_s, grasp, robot_role)
+    def step_values(
+        self,
+        time_s: float,
+        pose: Sequence[float],
+        velocity: Sequence[float],
+        robot_role: Role,
+    ) -> list[float]:
+        # ImpedanceHuman.step calls this too, so the nudge is in both paths.
+        wrench = super().step_values(time_s, pose, velocity, robot_role)
         if self.goal_xy is None or self._leading:
             return wrench
         i = bisect.bisect_right(self._times, time_s + 1e-9) - 1
         if i >= 0 and time_s - self._times[i] < self.push_s:
-            gx = self.goal_xy[0] - float(grasp.pose[0])
-            gy = self.goal_xy[1] - float(grasp.pose[1])
+            gx = self.goal_xy[0] - float(pose[0])
+            gy = self.goal_xy[1] - float(pose[1])
             norm = math.hypot(gx, gy)
             if norm > 0.0:
-                wrench = wrench.copy()
+                wrench = list(wrench)
                 px, py = self.push_n * gx / norm, self.push_n * gy / norm
                 wrench[0] += px
                 wrench[1] += py
                 # Both hands: the wrist cancels the push's moment about the robot's hands, so
                 # the nudge moves the table without turning it.
-                yaw = float(grasp.pose[3])
+                yaw = float(pose[3])
                 wrench[3] -= self.length * (math.cos(yaw) * py - math.sin(yaw) * px)
-                self._last_wrench = wrench
         return wrench
 
     def intention_label(self, time_s: float) -> Primitive | None:

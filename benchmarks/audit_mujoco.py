@@ -8,7 +8,9 @@ Run with::
 For each run it prints one JSON line: the failure (fall, drop) if any, the largest gap between
 X and the hands' middle, the largest joint speed of the simulated robot over its URDF limit
 (``max_qvel_ratio``, over the actuated joints) and of the IK's reference (``max_ik_qvel_ratio``),
-the partner's largest wrench components, the CPU time per simulated second, and, before a
+the partner's largest wrench components, the CPU time per simulated second, whether the robot
+stands at the end (and its share of single support over the last 5 s), the hands' largest
+speed and the share of ticks each of the safety supervisor's limits acted, and, before a
 fall, the hands' frontal speed and force. A summary follows. The velocity limits are read from
 the URDF of ``example-robot-data`` (the source of the model), so the audit does not depend on
 the model carrying them.
@@ -102,6 +104,24 @@ def audit_run(name: str, seed: int) -> dict[str, object]:
         "cpu_s_per_sim_s": round(cpu / max(sim.time_s, 1e-9), 4),
         "setup_cpu_s": round(cpu_loop - cpu0, 3),
     }
+    # standing at the end: the share of single support over the run's last 5 s, and whether
+    # the step timing stands at the last tick
+    late = frame[frame["t"] > frame["t"].iloc[-1] - 5.0]
+    out["single_support_last_5s"] = round(float((late["support_phase"] != "double").mean()), 3)
+    out["standing_at_end"] = sim.walking_state.timing_phase == "standing"
+    speed = np.hypot(frame["dX_x"], frame["dX_y"])
+    out["max_hands_speed_m_s"] = round(float(speed.max()), 3)
+    # the supervisor's interventions: the share of ticks each limit acted
+    for column in (
+        "safety_speed_limit",
+        "safety_accel_limit",
+        "safety_reach_limit",
+        "safety_walking_limit",
+        "safety_force_limit",
+        "sensor_spike",
+    ):
+        if column in frame:
+            out[f"frac_{column}"] = round(float((frame[column] != 0).mean()), 4)
     for column in ("Fh_x", "Fh_y", "Fh_z", "Fh_tau"):
         if column in frame:
             out[f"max_abs_{column}"] = round(float(frame[column].abs().max()), 2)
@@ -142,8 +162,11 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
                 with args.out.open("a") as stream:
                     stream.write(line + "\n")
     falls = [r for r in results if r["failure"] is not None]
+    gaps = [r for r in results if float(str(r["max_gap_m"])) >= 0.1]
+    moving = [r for r in results if r["failure"] is None and not r["standing_at_end"]]
     print(
-        f"runs {len(results)}, failures {len(falls)}, "
+        f"runs {len(results)}, failures {len(falls)}, gaps >= 0.1 m {len(gaps)}, "
+        f"not standing at the end (no failure) {len(moving)}, "
         f"max gap {max(float(str(r['max_gap_m'])) for r in results):.3f} m, "
         f"max joint speed / limit {max(float(str(r['max_qvel_ratio'])) for r in results):.2f} "
         f"(IK reference {max(float(str(r['max_ik_qvel_ratio'])) for r in results):.2f}), "

@@ -300,6 +300,76 @@ class FootForceControlParameters(Parameters):
     )
 
 
+@dataclass(frozen=True)
+class HumanoidSafetyParameters(Parameters):
+    """The safety supervisor's limits that the walking humanoid's own wrist forces call for.
+
+    They replace the scenario's ``[safety]`` values of the same names on this backend only
+    (the speed, acceleration, reach and sensor checks stay the scenario's). The dyad's values
+    were set on a point mass whose force reading changes by at most 3.4 N over 0.05 s; the
+    walking humanoid's wrists feel each step: over the shipped scenarios (supervised, seeds
+    0-1, the measured force after the sensor's low-pass) the horizontal force changes by up to
+    105 N over 0.1 s, peaks at 70 N and the yaw torque at 20 N.m without any fault or push.
+    Each limit sits above those walking transients and below a person's (ISO/TS 15066:2016
+    Annex A: 140 N quasi-static on the hand palm, 280 N transient).
+    """
+
+    step_threshold_n: float = param(
+        500.0,
+        "N",
+        "horizontal force change over the step detector's window beyond which a step is a "
+        "sensor fault; 500 N, more than any change between two plausible readings (2 x 200 N), "
+        "turns the detector off: each footfall changes the humanoid's measured force by up to "
+        "105 N over 0.1 s, as much as the faults it is meant to catch, and holding those "
+        "changes out held a stale force for 0.5 s and the hands ran away (measured); "
+        "readings beyond the plausible force are still held out",
+        gt=0.0,
+        le=500.0,
+    )
+    max_acceleration_m_s2: float = param(
+        10.0,
+        "m/s^2",
+        "the hands' horizontal and vertical acceleration: unsupervised, the walking humanoid's "
+        "admittance output accelerates at 0.9 m/s^2 (median), 3 (90 %) and 9 (99 %); the "
+        "dyad's 2 m/s^2 clamped it half of the time, the hands lagged the force and the table "
+        "oscillated against the partner (+-50 N at 5 Hz in a stop, measured)",
+        gt=0.0,
+        le=20.0,
+    )
+    max_yaw_acceleration_rad_s2: float = param(
+        6.0,
+        "rad/s^2",
+        "the hands' yaw acceleration (unsupervised straight walk: 1.0 rad/s^2 at 99 %, 4.5 at "
+        "most)",
+        gt=0.0,
+        le=50.0,
+    )
+    force_limit_n: float = param(
+        110.0,
+        "N",
+        "horizontal force above which the robot only yields (walking peaks: 70 N; ISO/TS "
+        "15066 hand palm, quasi-static: 140 N)",
+        gt=0.0,
+        le=300.0,
+    )
+    force_release_n: float = param(
+        80.0, "N", "the force under which the robot may push again", gt=0.0, le=300.0
+    )
+    torque_limit_nm: float = param(
+        40.0,
+        "N.m",
+        "yaw torque above which the robot only yields (turning on the spot: up to 20 N.m)",
+        gt=0.0,
+        le=200.0,
+    )
+
+    def validate(self) -> None:
+        if self.force_release_n >= self.force_limit_n:
+            raise InvalidParameter(
+                "force_release_n", self.force_release_n, f"< force_limit_n = {self.force_limit_n}"
+            )
+
+
 def talos_walking_parameters() -> WalkingParameters:
     """The walking pattern generator's constants for TALOS (feet of ``models/talos``).
 
@@ -339,11 +409,20 @@ class MujocoSimulatorParameters(Parameters):
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
     supervised: bool = param(
-        False,
+        True,
         "-",
-        "the scenario's safety supervisor runs on the humanoid (its step detector and torque "
-        "limit off); false: the humanoid runs unsupervised, logged (the dyad-tuned limits made "
-        "it drop the table: docs/safety.md)",
+        "the scenario's safety supervisor runs on the humanoid, with the limits of ``safety`` "
+        "in place of the scenario's; false: unsupervised, logged once per run",
+    )
+    safety: HumanoidSafetyParameters = param(
+        HumanoidSafetyParameters(), "-", "the supervisor's limits fit for the walking humanoid"
+    )
+    hip_yaw_from_model: bool = param(
+        True,
+        "-",
+        "the walking generator's hip-yaw range (the feet's yaw about the body's) from the "
+        "model's own hip-yaw joints (TALOS: 20 degrees in, 90 out); false: ``walking``'s "
+        "values (the generator's defaults, HRP-2's 30 and 45)",
     )
     foot_force: FootForceControlParameters = param(
         FootForceControlParameters(), "-", "Foot force difference control (compliant landings)"

@@ -33,12 +33,15 @@ from cocarry.simulation.faulty_solver import FaultySolver
 from cocarry.simulation.human.impedance_human import ImpedanceHuman
 from cocarry.simulation.human.partner_model import GraspState, PartnerModel
 from cocarry.simulation.mujoco.com_stabilizer import ComStabilizer
+from cocarry.simulation.mujoco.errors import MujocoModelError
 from cocarry.simulation.mujoco.foot_force_control import (
     FootForceDifferenceControl,
     planned_left_share,
 )
 from cocarry.simulation.mujoco.humanoid_host import HumanoidHost, transform
+from cocarry.simulation.mujoco.humanoid_model import HumanoidModel
 from cocarry.simulation.mujoco.mujoco_parameters import (
+    HumanoidSafetyParameters,
     MujocoSimulatorParameters,
     TableParameters,
 )
@@ -76,30 +79,56 @@ def _support_pose(
 LOOP_COMPONENTS = ("controller", "walking", "partner_model", "ik", "physics", "sensing", "other")
 
 
-def humanoid_safety(safety: SafetyParameters, supervised: bool) -> SafetyParameters:
-    """The supervisor's limits on the humanoid, logged once per run.
+def humanoid_safety(
+    safety: SafetyParameters, supervised: bool, limits: HumanoidSafetyParameters
+) -> SafetyParameters:
+    """The supervisor's limits on the humanoid: the scenario's, with the humanoid's own.
 
-    Unsupervised (the default, ``MujocoSimulatorParameters.supervised``): with the honest
-    partner hold (no hidden tilt spring) the supervisor's limits on the hands' command, set on
-    the dyad, made the humanoid drop the table or fall in 11 of the 12 shipped scenario tests
-    (default seed and the next); without them the same runs hold but 3 (docs/safety.md, "The
-    humanoid"). Supervised: the scenario's supervisor with its step detector and torque limit
-    off (the walking humanoid's own wrist forces change faster than the dyad's and exceed
-    them).
+    Supervised (the default, ``MujocoSimulatorParameters.supervised``): the scenario's
+    supervisor with the step detector, acceleration, force and torque limits of ``limits``,
+    which fit the walking humanoid's own wrist forces (docs/safety.md, "On the MuJoCo
+    humanoid").
+    Unsupervised: off, logged once per run.
     """
     if not safety.enabled:
         return safety
     if not supervised:
-        log.warning(
-            "mujoco backend: the safety supervisor is off on the humanoid (its dyad limits "
-            "made the humanoid drop the table; docs/safety.md)"
-        )
+        log.warning("mujoco backend: the safety supervisor is off on the humanoid (supervised)")
         return dataclasses.replace(safety, enabled=False)
-    log.warning(
-        "mujoco backend: the safety supervisor's step detector and torque limit are off "
-        "(the humanoid's own wrist forces exceed them; docs/safety.md)"
+    return dataclasses.replace(
+        safety,
+        step_threshold_n=limits.step_threshold_n,
+        max_acceleration_m_s2=limits.max_acceleration_m_s2,
+        max_yaw_acceleration_rad_s2=limits.max_yaw_acceleration_rad_s2,
+        force_limit_n=limits.force_limit_n,
+        force_release_n=limits.force_release_n,
+        torque_limit_nm=limits.torque_limit_nm,
     )
-    return dataclasses.replace(safety, step_threshold_n=500.0, torque_limit_nm=200.0)
+
+
+#: The hip-yaw joints of the model (TALOS: ``leg_*_1_joint``, about the vertical axis).
+HIP_YAW_JOINTS = ("leg_left_1_joint", "leg_right_1_joint")
+
+
+def hip_yaw_range(robot: HumanoidModel) -> tuple[float, float]:
+    """(toe in, toe out) [rad] of the robot's hip-yaw joints, the tighter of the two legs.
+
+    The left leg turns its foot inward (towards the right foot) with a negative yaw, the
+    right leg with a positive one. TALOS's URDF: -0.349 to 1.571 rad on the left hip, so 20
+    degrees in and 90 out (the walking generator's defaults are HRP-2's 30 and 45).
+
+    Raises:
+        MujocoModelError: A hip-yaw joint is missing or has no range.
+    """
+    model = robot.model
+    ranges = []
+    for name in HIP_YAW_JOINTS:
+        joint = robot.joint_id(name)
+        if not model.jnt_limited[joint]:
+            raise MujocoModelError(f"hip-yaw joint {name!r} of the model has no range")
+        ranges.append((float(model.jnt_range[joint][0]), float(model.jnt_range[joint][1])))
+    (left_lo, left_hi), (right_lo, right_hi) = ranges
+    return min(-left_lo, right_hi), min(left_hi, -right_lo)
 
 
 class MujocoSimulator(SimulationHost):
@@ -181,7 +210,7 @@ class MujocoSimulator(SimulationHost):
         self.carry_scenario = dataclasses.replace(
             scenario,
             table=dataclasses.replace(table, height_m=carry_height),
-            safety=humanoid_safety(scenario.safety, p.supervised),
+            safety=humanoid_safety(scenario.safety, p.supervised, p.safety),
             control=control,
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
@@ -210,6 +239,11 @@ class MujocoSimulator(SimulationHost):
         com = host.ik.current_targets().com_world.copy()
         self._com_height_m = float(com[2])
         walking = dataclasses.replace(p.walking, com_height_m=self._com_height_m)
+        if p.hip_yaw_from_model:
+            inward, outward = hip_yaw_range(host.robot)
+            walking = dataclasses.replace(
+                walking, hip_yaw_inward_max_rad=inward, hip_yaw_outward_max_rad=outward
+            )
         self.walking = WalkingPatternGenerator(
             walking,
             self.period_s,

@@ -19,7 +19,12 @@ class TableSupport:
 
     At start-up the table is where a real one would be: its robot end in the robot's hands,
     its partner end resting on the stand (the robot's wrists then carry about half its
-    weight, which is what its sensors measure for the mass estimate). From ``removal_s`` the
+    weight, which is what its sensors measure for the mass estimate). The stand's top is
+    frictionless (a contact with a normal force only, as a trolley on free casters): it
+    carries the end's weight and no horizontal force, so that while the robot estimates the
+    mass the horizontal force at its wrists is zero in truth, which is what the safety
+    supervisor's tare assumes (with friction, the hands' hold pulled 45 N against the
+    stand and the tare took that for a sensor offset). From ``removal_s`` the
     stand is lowered at ``lowering_speed_m_s`` by ``lowering_m`` (the table's partner end is
     then the partner's hands' alone), then carried away.
 
@@ -44,6 +49,11 @@ class TableSupport:
         self._mocap = int(model.body_mocapid[humanoid.body_id(SUPPORT_BODY)])
         geom = model.geom(SUPPORT_GEOM)
         self.geom = int(geom.id)
+        # the stand's contact is the stand's alone: normal force only (condim 1), chosen over
+        # the table top's by priority
+        model.geom_condim[self.geom] = 1
+        table_geom = int(model.body_geomadr[self._table])
+        model.geom_priority[self.geom] = int(model.geom_priority[table_geom]) + 1
         self._half_x = float(geom.size[0])
         self.removal_s = removal_s
         self._speed = lowering_speed_m_s

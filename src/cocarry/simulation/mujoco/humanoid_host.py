@@ -68,6 +68,29 @@ def stiffen_foot_contacts(spec: mujoco.MjSpec, time_constant_s: float) -> None:
         spec.geom(name).solref = [time_constant_s, 1.0]
 
 
+def add_sole_torsional_friction(spec: mujoco.MjSpec, torsional_m: float | None) -> None:
+    """Give the soles' contacts torsional friction ``torsional_m`` [m] (condim 4); None: none.
+
+    A box foot touches the floor at its corners; turning in single support it rolls onto an
+    edge, where the corners give no lever against a yaw torque, and the stance foot spun:
+    in walk_turn (seed 4) the real feet turned up to 0.2 rad per step away from the IK's
+    and drifted 0.4 m from them, the hands were left 0.4 m from X and the table was dropped
+    (measured). A real sole is a rubber patch in contact over its area: for a disc under
+    uniform pressure the torsional friction is ``(2/3) mu a`` times the normal force, with
+    ``a`` the radius of a disc of the sole's area (TALOS: 0.21 m x 0.13 m, a = 0.093 m,
+    mu = 1 for rubber on a floor: 0.06 m).
+    """
+    if torsional_m is None:
+        return
+    for name in FOOT_CONTACT_GEOMS:
+        if name == "floor":
+            continue
+        geom = spec.geom(name)
+        geom.condim = 4
+        friction = list(geom.friction)
+        geom.friction = [friction[0], torsional_m, friction[2]]
+
+
 def transform(position_world: np.ndarray, yaw_rad: float) -> np.ndarray:
     """4x4 homogeneous transform of a level frame at ``position_world`` turned by ``yaw_rad``."""
     c, s = np.cos(yaw_rad), np.sin(yaw_rad)
@@ -117,6 +140,7 @@ class HumanoidHost:
             edit_hands(spec)
             stiffen_servos(spec, p.leg_servo_stiffness_scale)
             stiffen_foot_contacts(spec, p.foot_contact_time_constant_s)
+            add_sole_torsional_friction(spec, p.sole_torsional_friction_m)
             add_sole_sensors(spec)
             if scene_edit is not None:
                 scene_edit(spec)

@@ -189,6 +189,16 @@ class HumanoidHostParameters(Parameters):
         gt=0.0,
         le=0.05,
     )
+    sole_torsional_friction_m: float | None = param(
+        0.06,
+        "m",
+        "Torsional friction of the soles' floor contacts (MuJoCo condim 4): (2/3) mu a for a "
+        "rubber sole (mu = 1) of TALOS's area (a = 0.093 m); None: the corners' tangential "
+        "friction only (condim 3: turning, the stance foot on an edge spun up to 0.2 rad per "
+        "step and the robot drifted 0.4 m from its IK, measured on walk_turn)",
+        gt=0.0,
+        le=0.2,
+    )
     friction_impratio: float = param(
         10.0,
         "-",

@@ -60,12 +60,68 @@ def test_standing_with_the_table_5_s_is_stable() -> None:
 def test_the_mass_estimate_is_what_the_wrists_sense() -> None:
     # M estimated from the wrist sensing as the robot's share of (7), the table's other end on
     # its stand until the partner holds it: the wrists carry less than half of it (their
-    # servos hold the hands level and press the far end onto the stand; measured 7.94 kg for
+    # servos hold the hands level and press the far end onto the stand; measured 7.59 kg for
     # 10 kg), so the estimate is low but of the right size
     sim = MujocoSimulator(short("straight_walk", 3.0))
     sim.run()
-    estimate = sim.frame()["mass_estimate"].iloc[-1]
+    frame = sim.frame()
+    estimate = frame["mass_estimate"].iloc[-1]
     assert 7.0 < estimate < 11.0
+    # the stand is frictionless: while the mass is estimated (the supervisor's tare window)
+    # the horizontal force at the wrists is zero in truth, so no offset is subtracted (with
+    # a stand with friction the hands pulled 45 N against it and the tare took it for an
+    # offset, then read a 45 N push for the whole run)
+    window = frame[frame["t"] < sim.carry_scenario.control.mass_estimation_s]
+    assert np.hypot(window["Ftrue_x"].mean(), window["Ftrue_y"].mean()) < 5.0
+    safety = sim.controller.safety
+    assert safety is not None
+    assert not safety.sensor.tare[:2].any()
+
+
+def test_the_humanoid_is_supervised_with_its_own_limits() -> None:
+    from cocarry.simulation.mujoco.mujoco_parameters import HumanoidSafetyParameters
+    from cocarry.simulation.mujoco.mujoco_simulator import humanoid_safety
+
+    scenario = load_scenario("straight_walk")
+    limits = HumanoidSafetyParameters()
+    supervised = humanoid_safety(scenario.safety, True, limits)
+    assert supervised.enabled
+    assert supervised.step_threshold_n == limits.step_threshold_n
+    assert supervised.max_acceleration_m_s2 == limits.max_acceleration_m_s2
+    assert supervised.force_limit_n == limits.force_limit_n
+    assert supervised.torque_limit_nm == limits.torque_limit_nm
+    # the hands' speed and the reach are the scenario's
+    assert supervised.max_speed_m_s == scenario.safety.max_speed_m_s
+    assert supervised.reach_max_m == scenario.safety.reach_max_m
+    assert not humanoid_safety(scenario.safety, False, limits).enabled
+    sim = MujocoSimulator(short("straight_walk", 0.1))
+    assert sim.controller.safety is not None
+    assert sim.carry_scenario.safety.force_limit_n == limits.force_limit_n
+
+
+def test_humanoid_safety_parameters_reject_a_release_above_the_limit() -> None:
+    from cocarry.errors import InvalidParameter
+    from cocarry.simulation.mujoco.mujoco_parameters import HumanoidSafetyParameters
+
+    with pytest.raises(InvalidParameter, match="force_release_n"):
+        HumanoidSafetyParameters.from_dict({"force_limit_n": 50.0, "force_release_n": 60.0})
+
+
+def test_the_walking_generator_gets_the_models_hip_yaw_range() -> None:
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+    from cocarry.simulation.mujoco.mujoco_simulator import hip_yaw_range
+
+    sim = MujocoSimulator(short("straight_walk", 0.1))
+    inward, outward = hip_yaw_range(sim.host.robot)
+    # TALOS's URDF: leg_left_1_joint from -0.349 (toe in) to 1.571 rad (toe out)
+    assert inward == pytest.approx(0.349, abs=1e-3)
+    assert outward == pytest.approx(1.571, abs=1e-3)
+    params = sim.walking.params
+    assert params.hip_yaw_inward_max_rad == pytest.approx(inward)
+    assert params.hip_yaw_outward_max_rad == pytest.approx(outward)
+    defaults = MujocoSimulatorParameters(hip_yaw_from_model=False)
+    kept = MujocoSimulator(short("straight_walk", 0.1), parameters=defaults)
+    assert kept.walking.params.hip_yaw_inward_max_rad == defaults.walking.hip_yaw_inward_max_rad
 
 
 class PullingPartner(PartnerModel):
@@ -225,3 +281,14 @@ def test_invalid_regulator_feedforward_source_raises() -> None:
 
     with pytest.raises(InvalidParameter, match="regulator_feedforward"):
         MujocoSimulatorParameters.from_dict({"regulator_feedforward": "measured"})
+
+
+def test_the_soles_have_torsional_friction() -> None:
+    from cocarry.simulation.mujoco.mujoco_parameters import HumanoidHostParameters
+
+    sim = MujocoSimulator(short("straight_walk", 0.1))
+    torsional = HumanoidHostParameters().sole_torsional_friction_m
+    for name in ("left_foot", "right_foot"):
+        geom = sim.host.model.geom(name)
+        assert int(geom.condim[0]) == 4
+        assert float(geom.friction[1]) == pytest.approx(torsional)

@@ -99,7 +99,15 @@ class ForceAudit:
         """Audit the forces of the current state of ``data`` (left unchanged)."""
         model = self.scene.model
         d = copy.copy(data)
-        mujoco.mj_forward(model, d)
+        # the constraint solver run to convergence: at its own tolerance (relative, 1e-8) it
+        # stopped with up to 2e-4 N of imbalance once the soles had torsional friction
+        # (measured), which would read as a force nobody applies
+        tolerance = model.opt.tolerance
+        model.opt.tolerance = 0.0
+        try:
+            mujoco.mj_forward(model, d)
+        finally:
+            model.opt.tolerance = tolerance
         unlisted = list(self._model_problems)
         for body in np.flatnonzero(np.any(d.xfrc_applied != 0.0, axis=1)):
             name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(body))

@@ -148,6 +148,11 @@ class HumanoidHost:
         self.scene = HumanoidModel.load("scene", edit=edit)
         self.scene.model.opt.timestep = p.physics_timestep_s
         self.scene.model.opt.impratio = p.friction_impratio
+        self.scene.model.opt.cone = (
+            mujoco.mjtCone.mjCONE_ELLIPTIC
+            if p.friction_cone == "elliptic"
+            else mujoco.mjtCone.mjCONE_PYRAMIDAL
+        )
         self.robot = HumanoidModel.load("talos")
         self.model = self.scene.model
         self.data = mujoco.MjData(self.model)

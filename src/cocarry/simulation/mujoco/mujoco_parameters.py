@@ -199,6 +199,15 @@ class HumanoidHostParameters(Parameters):
         gt=0.0,
         le=0.2,
     )
+    friction_cone: str = param(
+        "elliptic",
+        "-",
+        "MuJoCo's friction cone (opt.cone). 'pyramidal' (MuJoCo's default) with the soles' "
+        "torsional friction made the standing robot's contacts chatter: the horizontal force "
+        "on the table swung by 12 N peak to peak where it is static to 1e-6 N without the "
+        "torsion or with the elliptic cone (measured)",
+        choices=("pyramidal", "elliptic"),
+    )
     friction_impratio: float = param(
         10.0,
         "-",

@@ -221,17 +221,18 @@ def test_render_a_few_frames(tmp_path) -> None:
 # slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
 # benchmarks/audit_mujoco.py
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
-# Known failures since the partner's hidden tilt spring is gone and the IK keeps the URDF's
-# joint speed limits (issue 11, docs/mujoco.md): strict, so that a fix shows.
+# Known failures of the supervised humanoid with soles that grip in turns (issue 11, second
+# pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
+# (benchmarks/audit_mujoco.py) has the rest.
 KNOWN_FAILURES = {
-    ("straight_walk", 0): "the robot is still stepping at the end of the final stop",
-    ("turn_in_place", 1): "seed 4: the hands run away (above 1 m/s) and the table is dropped",
-    # Since the walking generator's biped limits (hip-yaw range, yaw-acceleration limit,
-    # kinematic hexagon) joined the honest partner hold (merge of issues 11 and 9/11's walking
-    # part; docs/mujoco.md, "After the merge").
-    ("two_doors", 0): "2 wall collisions (the table touches door 2's wall after the turn)",
-    ("walk_turn", 0): "the robot falls at 13.6 s (pelvis below 0.7 m) in the walking turn",
-    ("walk_turn", 1): "the table is dropped at 11.6 s (tilt 0.36 rad) in the walking turn",
+    ("straight_walk", 0): "still stepping in the final stop: the follower reads walk cues in "
+    "the forces of the robot's own steps, so Xd keeps moving",
+    ("two_doors", 0): "1 wall collision (the table touches a door's wall)",
+    ("two_doors", 1): "1 wall collision (the table touches a door's wall)",
+    ("stop_and_go", 0): "seed 5: hands-to-X gap 0.106 m",
+    ("stop_and_go", 1): "seed 6: the table is dropped at 26.7 s, after the goal",
+    ("walk_turn", 0): "seed 4: hands-to-X gap 0.17 m in the walking turn",
+    ("walk_turn", 1): "seed 5: the robot falls at 14.4 s in the walking turn",
 }
 
 

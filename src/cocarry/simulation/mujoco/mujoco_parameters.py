@@ -336,11 +336,12 @@ class HumanoidSafetyParameters(Parameters):
     step_threshold_n: float = param(
         500.0,
         "N",
-        "horizontal force change over the step detector's window beyond which a step is a "
-        "sensor fault; 500 N, more than any change between two plausible readings (2 x 200 N), "
-        "turns the detector off: each footfall changes the humanoid's measured force by up to "
-        "105 N over 0.1 s, as much as the faults it is meant to catch, and holding those "
-        "changes out held a stale force for 0.5 s and the hands ran away (measured); "
+        "jump of the force at the sensor's input in one tick beyond which it is a sensor step; "
+        "500 N, more than any change between two plausible readings (2 x 200 N), turns the "
+        "detector off: each footfall changes the humanoid's force by up to 90 N in one tick at "
+        "the sensor's input (105 N over 0.1 s after its low-pass), as much as the faults it is "
+        "meant to catch, and holding those changes out held a stale force for 0.5 s and the "
+        "hands ran away (measured with the first detector); "
         "readings beyond the plausible force are still held out",
         gt=0.0,
         le=500.0,

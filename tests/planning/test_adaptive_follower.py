@@ -4,7 +4,12 @@ import numpy as np
 import pytest
 
 from cocarry.analysis import summarize
-from cocarry.planning.adaptive_follower import primitive_of
+from cocarry.errors import InvalidParameter
+from cocarry.planning.adaptive_follower import AdaptiveFollower, primitive_of
+from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
+from cocarry.planning.desired_trajectory import DesiredTrajectory
+from cocarry.planning.planner import PlannerObservation
+from cocarry.planning.planner_parameters import TemplateParameters
 from cocarry.planning.primitive import Primitive
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from planning.failure_cases import FAILURE_CASES
@@ -95,3 +100,43 @@ def test_same_seed_same_log():
 )
 def test_primitive_of_the_active_components(active, velocity, expected):
     assert primitive_of(active, velocity) == expected
+
+
+def _led(follower, intended, ticks=800):
+    """A partner of the nominal impedance (spring on the pose seen a delay ago) intending
+    ``intended`` [m/s] frontal, and an object that moves exactly as Xd (an ideal robot);
+    returns the largest |V| the follower plays."""
+    e = AdaptiveFollowerParameters().estimator
+    dt = 0.005
+    delay = round(e.partner_delay_s / dt)
+    sample = DesiredTrajectory.at_rest(np.zeros(4))
+    follower.start(0.0, sample)
+    seen = [0.0] * (delay + 1)
+    largest = np.zeros(3)
+    for k in range(ticks):
+        p_int = intended * k * dt
+        x, v = float(sample.position[0]), float(sample.velocity[0])
+        seen.append(x)
+        pull = e.partner_stiffness * (p_int - seen[-1 - delay]) + e.partner_damping * (intended - v)
+        force = np.array([-pull, 0.0, 0.0, 0.0])
+        output = follower.step(PlannerObservation(k * dt, sample.position, sample.velocity, force))
+        sample = output.trajectory.copy()
+        largest = np.maximum(largest, np.abs(output.template))
+    return largest
+
+
+def test_the_template_stays_within_what_the_legs_follow():
+    # A partner intending 0.8 m/s forward, then backward: without leg limits V goes beyond
+    # the walking generator's 0.5 m/s forward and 0.3 m/s backward; with them, never.
+    params = AdaptiveFollowerParameters()
+    free = AdaptiveFollower(TemplateParameters(), params, 0.005, 1.2)
+    legs = AdaptiveFollower(
+        TemplateParameters(), params, 0.005, 1.2, velocity_limits=(0.5, 0.3, 0.2, 0.5)
+    )
+    assert _led(free, 0.8)[0] > 0.6
+    assert _led(legs, 0.8)[0] <= 0.5 + 1e-12
+    assert _led(legs, -0.8)[0] <= 0.3 + 1e-12
+    with pytest.raises(InvalidParameter, match="velocity_limits"):
+        AdaptiveFollower(
+            TemplateParameters(), params, 0.005, 1.2, velocity_limits=(0.5, 0.0, 0.2, 0.5)
+        )

@@ -1,5 +1,7 @@
 """The Kalman estimate of the partner's intended velocity, on signals with known answers."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -100,3 +102,26 @@ def test_bad_lever_and_thresholds_are_clear_errors():
         AdaptiveFollowerParameters(rest_velocity=(0.05, 0.03, 0.05))
     with pytest.raises(InvalidParameter):
         AdaptiveFollowerParameters.from_dict({"evidence_s": -1.0})
+
+
+def test_a_held_force_is_no_measurement_the_filter_only_predicts():
+    # A partner pulling 20 N, then the reading frozen bit for bit (a supervisor holding a
+    # value across a fault) for 0.3 s: the estimate must not move and its uncertainty grow;
+    # with the rule off the frozen value is used as a measurement and the uncertainty shrinks.
+    for skip in (True, False):
+        params = dataclasses.replace(PARAMS.estimator, skip_repeated_force=skip)
+        estimator = IntentionVelocityEstimator(params, DT, lever_m=1.2)
+        rng = np.random.default_rng(1)
+        for _ in range(200):
+            estimator.step((0.0, 0.0, 0.0), (-20.0 + rng.normal(0.0, 0.5), 0.0, 0.0))
+        before = estimator.estimate
+        held = (-21.0, 0.0, 0.0)
+        for _ in range(60):
+            estimator.step((0.0, 0.0, 0.0), held)
+        after = estimator.estimate
+        if skip:
+            # The first tick of the hold is a real reading; the 59 others only predict.
+            assert after.velocity_std[0] > before.velocity_std[0]
+            assert abs(after.velocity[0] - before.velocity[0]) < 0.02
+        else:
+            assert after.velocity_std[0] < before.velocity_std[0] + 1e-9

@@ -16,6 +16,7 @@ from typing import Protocol
 
 import numpy as np
 
+from cocarry.errors import InvalidParameter
 from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
 from cocarry.planning.component_gate import ComponentGate
 from cocarry.planning.desired_trajectory import DesiredTrajectory
@@ -79,6 +80,10 @@ class AdaptiveFollower(Planner):
         belief_estimator: The estimator whose output gives the believed primitive; default:
             ``estimator`` when one is given, else the Kalman filter of
             ``follower.belief_estimator``.
+        velocity_limits: What the legs can follow, (forward, backward, lateral [m/s], yaw
+            rate [rad/s]), all > 0; V is kept within them so that Xd never asks more than
+            the walking generator (and the supervisor that holds Xd to it) will give; None:
+            only ``template``'s saturation.
     """
 
     name = "adaptive"
@@ -91,7 +96,15 @@ class AdaptiveFollower(Planner):
         lever_m: float,
         estimator: IntentionSource | None = None,
         belief_estimator: IntentionSource | None = None,
+        velocity_limits: tuple[float, float, float, float] | None = None,
     ) -> None:
+        if velocity_limits is not None and not all(
+            math.isfinite(v) and v > 0.0 for v in velocity_limits
+        ):
+            raise InvalidParameter(
+                "velocity_limits", list(velocity_limits), "four finite speeds > 0"
+            )
+        self.velocity_limits = velocity_limits
         self.template_params = template
         self.params = follower
         self.period_s = period_s
@@ -198,7 +211,15 @@ class AdaptiveFollower(Planner):
                 velocity[1] + corr[1] if lat_on else 0.0,
                 velocity[2] + corr[2] if ang_on else 0.0,
             )
-        self.template = self.template_params.saturate(template)
+        template = self.template_params.saturate(template)
+        if self.velocity_limits is not None:
+            forward, backward, lateral, yaw_rate = self.velocity_limits
+            template = (
+                min(max(template[0], -backward), forward),
+                min(max(template[1], -lateral), lateral),
+                min(max(template[2], -yaw_rate), yaw_rate),
+            )
+        self.template = template
         self._template_array = np.array(self.template)
         sample = self.trajectory.step(self.template)
         return PlannerOutput(sample, self.primitive, self._template_array)

@@ -48,6 +48,12 @@ class IntentionEstimatorParameters(Parameters):
     intention_angular_acceleration: float = param(
         0.3, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
     )
+    skip_repeated_force: bool = param(
+        True,
+        "-",
+        "a horizontal force identical bit for bit to the last tick's (a value held by the "
+        "safety supervisor) is no measurement: the filter only predicts",
+    )
 
 
 @dataclass(frozen=True)
@@ -102,6 +108,14 @@ class AdaptiveFollowerParameters(Parameters):
         "of the larger (a combined primitive); below, it is dropped",
         ge=0.0,
         le=1.0,
+    )
+
+    leg_limits: bool = param(
+        True,
+        "-",
+        "V kept within the walking generator's velocity limits (when the robot walks), so "
+        "that Xd never runs ahead of what the legs follow; false: only planner.template's "
+        "saturation",
     )
 
     def validate(self) -> None:

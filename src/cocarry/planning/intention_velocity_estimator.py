@@ -46,7 +46,8 @@ class _ScalarImpedanceKalman:
         # At start the partner is assumed still, within a few cm and cm/s.
         self.p00, self.p01, self.p11 = 0.02**2, 0.0, 0.05**2
 
-    def step(self, u: float, y: float) -> None:
+    def step(self, u: float, y: float | None) -> None:
+        """One period; ``y`` None: no measurement this tick (prediction only)."""
         dt = self.dt
         # Predict: e += dt (v - u); v random walk.
         e = self.e + dt * (self.v - u)
@@ -54,6 +55,10 @@ class _ScalarImpedanceKalman:
         p00 = self.p00 + 2.0 * dt * self.p01 + dt * dt * self.p11 + self.q00
         p01 = self.p01 + dt * self.p11 + self.q01
         p11 = self.p11 + self.q11
+        if y is None:
+            self.e, self.v = e, v
+            self.p00, self.p01, self.p11 = p00, p01, p11
+            return
         # Update with y - k d u = k e + b (v - u).
         k, b = self.k, self.b
         innovation = y - self.kd * u - (k * e + b * (v - u))
@@ -123,10 +128,12 @@ class IntentionVelocityEstimator:
             period_s,
         )
         self.estimate = IntentionEstimate((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        self._last_horizontal: tuple[float, float] | None = None
 
     def reset(self) -> None:
         for channel in (self._frontal, self._grasp_lateral, self._yaw):
             channel.reset()
+        self._last_horizontal = None
         self.estimate = IntentionEstimate((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
     def step(
@@ -143,9 +150,14 @@ class IntentionVelocityEstimator:
         lever = self.lever_m
         vf, vl, w = velocity_local
         ff, fl, tau = force_local
-        self._frontal.step(vf, -ff)
-        self._grasp_lateral.step(vl + lever * w, -fl)
-        self._yaw.step(w, -tau + lever * fl)
+        horizontal = (ff, fl)
+        # (A7) a horizontal force equal bit for bit to the last tick's is a held value (a
+        # supervisor bridging a fault), not a measurement: predict only.
+        held = self.params.skip_repeated_force and horizontal == self._last_horizontal
+        self._last_horizontal = horizontal
+        self._frontal.step(vf, None if held else -ff)
+        self._grasp_lateral.step(vl + lever * w, None if held else -fl)
+        self._yaw.step(w, None if held else -tau + lever * fl)
         f, g, y = self._frontal, self._grasp_lateral, self._yaw
         self.estimate = IntentionEstimate(
             (f.v, g.v - lever * y.v, y.v),

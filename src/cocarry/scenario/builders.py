@@ -84,7 +84,20 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     if kind == "passive":
         return PassiveFollower()
     if kind == "adaptive":
-        return AdaptiveFollower(p.template, p.adaptive, period, scenario.table.length_m)
+        legs = scenario.walking.pattern_generator
+        limits = (
+            (
+                legs.max_forward_velocity_m_s,
+                legs.max_backward_velocity_m_s,
+                legs.max_lateral_velocity_m_s,
+                legs.max_angular_velocity_rad_s,
+            )
+            if scenario.walking.enabled and p.adaptive.leg_limits
+            else None
+        )
+        return AdaptiveFollower(
+            p.template, p.adaptive, period, scenario.table.length_m, velocity_limits=limits
+        )
     if kind == "learned":
         return LearnedFollower(p.template, p.learned, period, scenario.table.length_m)
     if kind == "oracle":

@@ -98,6 +98,20 @@ def wide_curve() -> Scenario:
     )
 
 
+def curve_then_straight() -> Scenario:
+    return _scenario(
+        "curve_then_straight",
+        "a 45 degree curve, then a long straight walk (the heading must be caught up)",
+        _segments(
+            ("stop", 3.0, (0.0, 0.0, 0.0)),
+            ("walk", 2.0, (0.3, 0.0, 0.0)),
+            ("walk_turn", 4.0, (0.3, 0.0, 0.2)),
+            ("walk", 8.0, (0.3, 0.0, 0.0)),
+            ("stop", 3.0, (0.0, 0.0, 0.0)),
+        ),
+    )
+
+
 def long_side_and_turn() -> Scenario:
     return _scenario(
         "long_side_and_turn",
@@ -144,6 +158,7 @@ FAILURE_CASES = {
         slow_hesitant,
         slow_side_step,
         wide_curve,
+        curve_then_straight,
         long_side_and_turn,
         diagonal,
         slow_noisy_stop,

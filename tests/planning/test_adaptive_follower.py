@@ -1,5 +1,7 @@
 """The adaptive follower on the paper follower's measured failure cases (issue 10)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -11,6 +13,7 @@ from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.planner import PlannerObservation
 from cocarry.planning.planner_parameters import TemplateParameters
 from cocarry.planning.primitive import Primitive
+from cocarry.scenario.builders import build_intention
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from planning.failure_cases import FAILURE_CASES
 
@@ -140,3 +143,52 @@ def test_the_template_stays_within_what_the_legs_follow():
         AdaptiveFollower(
             TemplateParameters(), params, 0.005, 1.2, velocity_limits=(0.5, 0.0, 0.2, 0.5)
         )
+
+
+def _heading_error_deg(steering_gain):
+    """Largest heading error of X against the partner's intention over the straight walk
+    that follows a 45 degree curve."""
+    scenario = FAILURE_CASES["curve_then_straight"]()
+    adaptive = dataclasses.replace(scenario.planner.adaptive, steering_gain=steering_gain)
+    scenario = dataclasses.replace(
+        scenario, planner=dataclasses.replace(scenario.planner, adaptive=adaptive)
+    )
+    frame, _ = _run(scenario, "adaptive")
+    intention = build_intention(scenario)
+    rows = frame[(frame["t"] > 14.0) & (frame["t"] < 20.0)]
+    errors = [
+        abs(yaw - intention.sample(t).position[3])
+        for t, yaw in zip(rows["t"], rows["X_yaw"], strict=True)
+    ]
+    return np.degrees(max(errors))
+
+
+def test_after_a_curve_the_heading_is_caught_up():
+    # Measured 0.2 degrees with the default steering of the inactive components, 2.4 without
+    # (the table's end then drifts sideways along the straight: the two-door collisions).
+    assert _heading_error_deg(AdaptiveFollowerParameters().steering_gain) < 1.0
+    assert _heading_error_deg(0.0) > 1.5
+
+
+def test_a_humanoid_hand_jitter_is_no_side_step_for_the_filtered_belief():
+    # The robot at rest, its hands jittering sideways at 5 Hz (+-5 N, +-6 cm/s, as measured on
+    # the MuJoCo humanoid): the raw belief reads side steps, the belief through its 1 Hz
+    # low-pass with the lever noise in the yaw channel reads none.
+    def believed(params):
+        follower = AdaptiveFollower(TemplateParameters(), params, 0.005, 1.5)
+        follower.start(0.0, DesiredTrajectory.at_rest(np.zeros(4)))
+        rng = np.random.default_rng(0)
+        seen = set()
+        for k in range(2000):
+            phase = 2.0 * np.pi * 5.0 * k * 0.005
+            velocity = np.array([0.0, 0.06 * np.sin(phase + 1.0), 0.0, 0.0])
+            force = np.array([rng.normal(0.0, 1.0), 5.0 * np.sin(phase), 0.0, 0.0])
+            out = follower.step(PlannerObservation(k * 0.005, np.zeros(4), velocity, force))
+            seen.add(out.primitive)
+        return seen
+
+    raw = AdaptiveFollowerParameters()
+    belief = dataclasses.replace(raw.belief_estimator, lever_noise=True)
+    filtered = dataclasses.replace(raw, belief_cutoff_hz=1.0, belief_estimator=belief)
+    assert Primitive.SIDE in believed(raw)
+    assert believed(filtered) == {Primitive.STOP}

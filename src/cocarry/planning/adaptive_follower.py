@@ -29,6 +29,7 @@ from cocarry.planning.planner_parameters import TemplateParameters
 from cocarry.planning.primitive import Primitive
 from cocarry.planning.template_trajectory import TemplateTrajectory
 from cocarry.planning.velocity_filter import omega_from_rise_time
+from cocarry.sensing.low_pass_filter import LowPassFilter
 
 P = Primitive
 
@@ -118,6 +119,11 @@ class AdaptiveFollower(Planner):
                 else IntentionVelocityEstimator(follower.belief_estimator, period_s, lever_m)
             )
         self.belief_estimator: IntentionSource = belief_estimator
+        self._belief_input = (
+            LowPassFilter(follower.belief_cutoff_hz, period_s, 6)
+            if follower.belief_cutoff_hz > 0.0 and belief_estimator is not self.estimator
+            else None
+        )
         self.trajectory = TemplateTrajectory(omega_from_rise_time(follower.rise_time_s), period_s)
         p = follower
         dt = period_s
@@ -149,6 +155,8 @@ class AdaptiveFollower(Planner):
             self.belief_estimator.reset()
         self.motion_gate.reset()
         self.belief_gate.reset()
+        if self._belief_input is not None:
+            self._belief_input.reset()
         self._trend = [0.0, 0.0, 0.0]
         self._last_velocity = (0.0, 0.0, 0.0)
         self.anticipated = (0.0, 0.0, 0.0)
@@ -169,8 +177,11 @@ class AdaptiveFollower(Planner):
         velocity = est.velocity
         if self.belief_estimator is self.estimator:
             seen = velocity
-        else:
+        elif self._belief_input is None:
             seen = self.belief_estimator.step(v_local, f_local).velocity
+        else:
+            m = self._belief_input.step((*v_local, *f_local))
+            seen = self.belief_estimator.step((m[0], m[1], m[2]), (m[3], m[4], m[5])).velocity
         # Anticipation: the estimate extrapolated by its smoothed trend, for the belief only.
         ahead = self.params.anticipation_s
         anticipated = []
@@ -195,21 +206,26 @@ class AdaptiveFollower(Planner):
             template = (0.0, 0.0, 0.0)
         else:
             # Pull Xd onto the estimated intended pose X + e, in the local frame.
-            gain = self.params.position_gain
             xd = self.trajectory.sample.position
             px, py, _, pyaw = observation.position.tolist()
             dx = px - float(xd[0])
             dy = py - float(xd[1])
             err = est.pose_error
-            corr = (
-                gain * (c * dx + s * dy + err[0]),
-                gain * (-s * dx + c * dy + err[1]),
-                gain * (_wrap(pyaw - float(xd[3])) + err[2]),
+            offset = (
+                c * dx + s * dy + err[0],
+                -s * dx + c * dy + err[1],
+                _wrap(pyaw - float(xd[3])) + err[2],
             )
+            # (A6) active components: the estimate plus the pull; (A8) while moving, the
+            # inactive ones are steered onto the intended pose too (no feed-forward): a
+            # heading left a few degrees off after a curve would otherwise drift the robot's
+            # end sideways for the rest of the walk.
+            gain, steer = self.params.position_gain, self.params.steering_gain
+            on = (f_on, lat_on, ang_on)
             template = (
-                velocity[0] + corr[0] if f_on else 0.0,
-                velocity[1] + corr[1] if lat_on else 0.0,
-                velocity[2] + corr[2] if ang_on else 0.0,
+                velocity[0] + gain * offset[0] if on[0] else steer * offset[0],
+                velocity[1] + gain * offset[1] if on[1] else steer * offset[1],
+                velocity[2] + gain * offset[2] if on[2] else steer * offset[2],
             )
         template = self.template_params.saturate(template)
         if self.velocity_limits is not None:

@@ -48,6 +48,12 @@ class IntentionEstimatorParameters(Parameters):
     intention_angular_acceleration: float = param(
         0.3, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
     )
+    lever_noise: bool = param(
+        False,
+        "-",
+        "the yaw channel's noise includes the lateral force's through the lever "
+        "(hypot(torque_noise_nm, L force_noise_n)); false: torque_noise_nm alone",
+    )
     skip_repeated_force: bool = param(
         True,
         "-",
@@ -85,6 +91,14 @@ class AdaptiveFollowerParameters(Parameters):
     rest_evidence_s: float = param(
         0.1, "s", "time below the rest threshold that ends a component", ge=0.0, le=2.0
     )
+    belief_cutoff_hz: float = param(
+        0.0,
+        "Hz",
+        "the believed primitive's filter reads dX and F through a low-pass at this "
+        "frequency (a walking humanoid's hand jitter is no intent); 0: unfiltered",
+        ge=0.0,
+        le=50.0,
+    )
     anticipation_s: float = param(
         0.0,
         "s",
@@ -100,6 +114,14 @@ class AdaptiveFollowerParameters(Parameters):
     )
     position_gain: float = param(
         0.8, "1/s", "rate at which Xd is pulled onto the estimated intended pose", ge=0.0, le=20.0
+    )
+    steering_gain: float = param(
+        0.5,
+        "1/s",
+        "while any component moves, rate at which the inactive ones are pulled onto the "
+        "estimated intended pose (0: they stay still, as before)",
+        ge=0.0,
+        le=20.0,
     )
     combined_ratio: float = param(
         0.2,

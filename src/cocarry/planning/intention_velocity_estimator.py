@@ -30,7 +30,13 @@ class _ScalarImpedanceKalman:
     """The two-state filter of one channel, on plain floats (it runs at control rate)."""
 
     def __init__(
-        self, stiffness: float, damping: float, delay: float, noise: float, accel: float, dt: float
+        self,
+        stiffness: float,
+        damping: float,
+        delay: float,
+        noise: float,
+        accel: float,
+        dt: float,
     ):
         self.k, self.b, self.dt = stiffness, damping, dt
         self.kd = stiffness * delay
@@ -119,11 +125,18 @@ class IntentionVelocityEstimator:
             p.partner_stiffness, p.partner_damping, p.partner_delay_s, p.force_noise_n,
             p.intention_acceleration, period_s,
         )  # fmt: skip
+        # (A5') the yaw channel reads -tau + L F_lat: the lateral force's noise comes with it,
+        # through the lever.
+        yaw_noise = (
+            math.hypot(p.torque_noise_nm, lever_m * p.force_noise_n)
+            if p.lever_noise
+            else p.torque_noise_nm
+        )
         self._yaw = _ScalarImpedanceKalman(
             p.partner_stiffness_yaw,
             p.partner_damping_yaw,
             p.partner_delay_s,
-            p.torque_noise_nm,
+            yaw_noise,
             p.intention_angular_acceleration,
             period_s,
         )

@@ -134,7 +134,7 @@ class AdaptiveFollower(Planner):
         #: Which components the robot believes the partner intends (on the anticipated
         #: estimate): the reported primitive.
         self.belief_gate = ComponentGate(
-            p.motion_velocity, p.rest_velocity, p.evidence_s, p.rest_evidence_s, dt
+            p.motion_velocity, p.rest_velocity, p.belief_evidence_s, p.rest_evidence_s, dt
         )
         self._rate = -math.expm1(-dt / p.trend_smoothing_s)
         self._trend = [0.0, 0.0, 0.0]
@@ -188,7 +188,13 @@ class AdaptiveFollower(Planner):
         for i in range(3):
             slope = (seen[i] - self._last_velocity[i]) / self.period_s
             self._trend[i] += self._rate * (slope - self._trend[i])
-            anticipated.append(seen[i] + ahead * self._trend[i])
+            ahead_i = seen[i] + ahead * self._trend[i]
+            if self.params.anticipate_rest_only and abs(ahead_i) > abs(seen[i]):
+                # (A10) only a slowing-down is anticipated: the partner's brake, read early.
+                ahead_i = seen[i]
+            elif self.params.anticipate_rest_only and ahead_i * seen[i] < 0.0:
+                ahead_i = 0.0
+            anticipated.append(ahead_i)
         self._last_velocity = seen
         self.anticipated = (anticipated[0], anticipated[1], anticipated[2])
         believed = self.belief_gate.step(self.anticipated)

@@ -99,12 +99,25 @@ class AdaptiveFollowerParameters(Parameters):
         ge=0.0,
         le=50.0,
     )
+    belief_evidence_s: float = param(
+        0.12,
+        "s",
+        "evidence needed to start a component of the believed primitive (the reported one)",
+        ge=0.0,
+        le=2.0,
+    )
     anticipation_s: float = param(
-        0.0,
+        0.3,
         "s",
         "the believed primitive reads the estimate extrapolated this far by its trend",
         ge=0.0,
         le=2.0,
+    )
+    anticipate_rest_only: bool = param(
+        True,
+        "-",
+        "the anticipation only brings the estimate towards zero (a slowing-down read early), "
+        "never away from it",
     )
     trend_smoothing_s: float = param(
         0.1, "s", "time constant of the smoothing of the estimate's trend", gt=0.0, le=2.0

@@ -21,6 +21,7 @@ class LearnedFollower(AdaptiveFollower):
         follower: The model file and the decision's parameters.
         period_s: Control period [s].
         lever_m: Distance from X to the partner's grasp [m] (not used by the regressor).
+        velocity_limits: What the legs can follow (see :class:`AdaptiveFollower`).
     """
 
     name = "learned"
@@ -31,10 +32,18 @@ class LearnedFollower(AdaptiveFollower):
         follower: LearnedFollowerParameters,
         period_s: float,
         lever_m: float,
+        velocity_limits: tuple[float, float, float, float] | None = None,
     ) -> None:
         model = RegressorModel.load(follower.model or None)
         regressor = IntentionRegressor(model)
-        super().__init__(template, follower.decision, period_s, lever_m, regressor)
+        super().__init__(
+            template,
+            follower.decision,
+            period_s,
+            lever_m,
+            regressor,
+            velocity_limits=velocity_limits,
+        )
 
 
 __all__ = ["LearnedFollower"]

@@ -83,7 +83,8 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "passive":
         return PassiveFollower()
-    if kind == "adaptive":
+    if kind in ("adaptive", "learned"):
+        decision = p.adaptive if kind == "adaptive" else p.learned.decision
         legs = scenario.walking.pattern_generator
         limits = (
             (
@@ -92,14 +93,16 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
                 legs.max_lateral_velocity_m_s,
                 legs.max_angular_velocity_rad_s,
             )
-            if scenario.walking.enabled and p.adaptive.leg_limits
+            if scenario.walking.enabled and decision.leg_limits
             else None
         )
-        return AdaptiveFollower(
-            p.template, p.adaptive, period, scenario.table.length_m, velocity_limits=limits
+        if kind == "adaptive":
+            return AdaptiveFollower(
+                p.template, p.adaptive, period, scenario.table.length_m, velocity_limits=limits
+            )
+        return LearnedFollower(
+            p.template, p.learned, period, scenario.table.length_m, velocity_limits=limits
         )
-    if kind == "learned":
-        return LearnedFollower(p.template, p.learned, period, scenario.table.length_m)
     if kind == "oracle":
         if intention is None:
             raise ValueError("the oracle follower needs the partner's intention")

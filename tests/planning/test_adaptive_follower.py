@@ -192,3 +192,54 @@ def test_a_humanoid_hand_jitter_is_no_side_step_for_the_filtered_belief():
     filtered = dataclasses.replace(raw, belief_cutoff_hz=1.0, belief_estimator=belief)
     assert Primitive.SIDE in believed(raw)
     assert believed(filtered) == {Primitive.STOP}
+
+
+def _believed_changes(params, profile, ticks=1200):
+    """A nominal partner intending ``profile(t)`` [m/s] frontal and an object that moves as
+    Xd (an ideal robot); returns the times [s] the believed primitive changes, and to what."""
+    e = params.estimator
+    dt = 0.005
+    delay = round(e.partner_delay_s / dt)
+    follower = AdaptiveFollower(TemplateParameters(), params, dt, 1.2)
+    sample = DesiredTrajectory.at_rest(np.zeros(4))
+    follower.start(0.0, sample)
+    seen = [0.0] * (delay + 1)
+    p_int, last, changes = 0.0, Primitive.STOP, []
+    for k in range(ticks):
+        v_int = profile(k * dt)
+        p_int += v_int * dt
+        seen.append(float(sample.position[0]))
+        pull = e.partner_stiffness * (p_int - seen[-1 - delay]) + e.partner_damping * (
+            v_int - float(sample.velocity[0])
+        )
+        force = np.array([-pull, 0.0, 0.0, 0.0])
+        output = follower.step(PlannerObservation(k * dt, sample.position, sample.velocity, force))
+        sample = output.trajectory.copy()
+        if output.primitive != last:
+            last = output.primitive
+            changes.append((k * dt, last))
+    return changes
+
+
+def _walk_then_stop(t):
+    """0.3 m/s from 0.5 s (a 0.6 s minimum-jerk ramp), back to rest from 3.0 s (the same)."""
+
+    def ramp(x):
+        x = min(max(x / 0.6, 0.0), 1.0)
+        return 10 * x**3 - 15 * x**4 + 6 * x**5
+
+    return 0.3 * (ramp(t - 0.5) - ramp(t - 3.0))
+
+
+def test_a_partner_braking_is_believed_a_stop_early_and_a_start_is_not_anticipated():
+    with_anticipation = AdaptiveFollowerParameters()
+    without = dataclasses.replace(with_anticipation, anticipation_s=0.0)
+    a = _believed_changes(with_anticipation, _walk_then_stop)
+    b = _believed_changes(without, _walk_then_stop)
+    # One walk and one stop each, nothing else (no chatter).
+    assert [p for _, p in a] == [Primitive.WALK, Primitive.STOP]
+    assert [p for _, p in b] == [Primitive.WALK, Primitive.STOP]
+    # The start is the same (a speeding-up is not anticipated: 0.34 s after the ramp starts);
+    # the stop comes sooner (measured 0.39 s after the brake starts, 0.67 s without).
+    assert a[0][0] == pytest.approx(b[0][0], abs=1e-9)
+    assert a[1][0] < b[1][0] - 0.1, (a, b)

@@ -222,16 +222,16 @@ class AdaptiveFollower(Planner):
                 -s * dx + c * dy + err[1],
                 _wrap(pyaw - float(xd[3])) + err[2],
             )
-            # (A6) active components: the estimate plus the pull; (A8) while moving, the
-            # inactive ones are steered onto the intended pose too (no feed-forward): a
-            # heading left a few degrees off after a curve would otherwise drift the robot's
-            # end sideways for the rest of the walk.
-            gain, steer = self.params.position_gain, self.params.steering_gain
-            on = (f_on, lat_on, ang_on)
+            # (A6) active components: the estimate plus the pull; (A8) while walking, the
+            # inactive lateral and angular ones are steered onto the intended pose too (no
+            # feed-forward): a heading left a few degrees off after a curve would otherwise
+            # drift the robot's end sideways for the rest of the walk.
+            gain = self.params.position_gain
+            steer = self.params.steering_gain if f_on else 0.0
             template = (
-                velocity[0] + gain * offset[0] if on[0] else steer * offset[0],
-                velocity[1] + gain * offset[1] if on[1] else steer * offset[1],
-                velocity[2] + gain * offset[2] if on[2] else steer * offset[2],
+                velocity[0] + gain * offset[0] if f_on else 0.0,
+                velocity[1] + gain * offset[1] if lat_on else steer * offset[1],
+                velocity[2] + gain * offset[2] if ang_on else steer * offset[2],
             )
         template = self.template_params.saturate(template)
         if self.velocity_limits is not None:

@@ -131,8 +131,8 @@ class AdaptiveFollowerParameters(Parameters):
     steering_gain: float = param(
         0.5,
         "1/s",
-        "while any component moves, rate at which the inactive ones are pulled onto the "
-        "estimated intended pose (0: they stay still, as before)",
+        "while walking, rate at which the inactive lateral and angular components are pulled "
+        "onto the estimated intended pose (0: they stay still, as before)",
         ge=0.0,
         le=20.0,
     )

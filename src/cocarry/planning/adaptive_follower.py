@@ -16,6 +16,7 @@ from typing import Protocol
 
 import numpy as np
 
+from cocarry.errors import InvalidParameter
 from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
 from cocarry.planning.component_gate import ComponentGate
 from cocarry.planning.desired_trajectory import DesiredTrajectory
@@ -28,6 +29,7 @@ from cocarry.planning.planner_parameters import TemplateParameters
 from cocarry.planning.primitive import Primitive
 from cocarry.planning.template_trajectory import TemplateTrajectory
 from cocarry.planning.velocity_filter import omega_from_rise_time
+from cocarry.sensing.low_pass_filter import LowPassFilter
 
 P = Primitive
 
@@ -79,6 +81,10 @@ class AdaptiveFollower(Planner):
         belief_estimator: The estimator whose output gives the believed primitive; default:
             ``estimator`` when one is given, else the Kalman filter of
             ``follower.belief_estimator``.
+        velocity_limits: What the legs can follow, (forward, backward, lateral [m/s], yaw
+            rate [rad/s]), all > 0; V is kept within them so that Xd never asks more than
+            the walking generator (and the supervisor that holds Xd to it) will give; None:
+            only ``template``'s saturation.
     """
 
     name = "adaptive"
@@ -91,7 +97,15 @@ class AdaptiveFollower(Planner):
         lever_m: float,
         estimator: IntentionSource | None = None,
         belief_estimator: IntentionSource | None = None,
+        velocity_limits: tuple[float, float, float, float] | None = None,
     ) -> None:
+        if velocity_limits is not None and not all(
+            math.isfinite(v) and v > 0.0 for v in velocity_limits
+        ):
+            raise InvalidParameter(
+                "velocity_limits", list(velocity_limits), "four finite speeds > 0"
+            )
+        self.velocity_limits = velocity_limits
         self.template_params = template
         self.params = follower
         self.period_s = period_s
@@ -105,6 +119,11 @@ class AdaptiveFollower(Planner):
                 else IntentionVelocityEstimator(follower.belief_estimator, period_s, lever_m)
             )
         self.belief_estimator: IntentionSource = belief_estimator
+        self._belief_input = (
+            LowPassFilter(follower.belief_cutoff_hz, period_s, 6)
+            if follower.belief_cutoff_hz > 0.0 and belief_estimator is not self.estimator
+            else None
+        )
         self.trajectory = TemplateTrajectory(omega_from_rise_time(follower.rise_time_s), period_s)
         p = follower
         dt = period_s
@@ -115,7 +134,7 @@ class AdaptiveFollower(Planner):
         #: Which components the robot believes the partner intends (on the anticipated
         #: estimate): the reported primitive.
         self.belief_gate = ComponentGate(
-            p.motion_velocity, p.rest_velocity, p.evidence_s, p.rest_evidence_s, dt
+            p.motion_velocity, p.rest_velocity, p.belief_evidence_s, p.rest_evidence_s, dt
         )
         self._rate = -math.expm1(-dt / p.trend_smoothing_s)
         self._trend = [0.0, 0.0, 0.0]
@@ -136,6 +155,8 @@ class AdaptiveFollower(Planner):
             self.belief_estimator.reset()
         self.motion_gate.reset()
         self.belief_gate.reset()
+        if self._belief_input is not None:
+            self._belief_input.reset()
         self._trend = [0.0, 0.0, 0.0]
         self._last_velocity = (0.0, 0.0, 0.0)
         self.anticipated = (0.0, 0.0, 0.0)
@@ -156,15 +177,24 @@ class AdaptiveFollower(Planner):
         velocity = est.velocity
         if self.belief_estimator is self.estimator:
             seen = velocity
-        else:
+        elif self._belief_input is None:
             seen = self.belief_estimator.step(v_local, f_local).velocity
+        else:
+            m = self._belief_input.step((*v_local, *f_local))
+            seen = self.belief_estimator.step((m[0], m[1], m[2]), (m[3], m[4], m[5])).velocity
         # Anticipation: the estimate extrapolated by its smoothed trend, for the belief only.
         ahead = self.params.anticipation_s
         anticipated = []
         for i in range(3):
             slope = (seen[i] - self._last_velocity[i]) / self.period_s
             self._trend[i] += self._rate * (slope - self._trend[i])
-            anticipated.append(seen[i] + ahead * self._trend[i])
+            ahead_i = seen[i] + ahead * self._trend[i]
+            if self.params.anticipate_rest_only and abs(ahead_i) > abs(seen[i]):
+                # (A10) only a slowing-down is anticipated: the partner's brake, read early.
+                ahead_i = seen[i]
+            elif self.params.anticipate_rest_only and ahead_i * seen[i] < 0.0:
+                ahead_i = 0.0
+            anticipated.append(ahead_i)
         self._last_velocity = seen
         self.anticipated = (anticipated[0], anticipated[1], anticipated[2])
         believed = self.belief_gate.step(self.anticipated)
@@ -182,23 +212,36 @@ class AdaptiveFollower(Planner):
             template = (0.0, 0.0, 0.0)
         else:
             # Pull Xd onto the estimated intended pose X + e, in the local frame.
-            gain = self.params.position_gain
             xd = self.trajectory.sample.position
             px, py, _, pyaw = observation.position.tolist()
             dx = px - float(xd[0])
             dy = py - float(xd[1])
             err = est.pose_error
-            corr = (
-                gain * (c * dx + s * dy + err[0]),
-                gain * (-s * dx + c * dy + err[1]),
-                gain * (_wrap(pyaw - float(xd[3])) + err[2]),
+            offset = (
+                c * dx + s * dy + err[0],
+                -s * dx + c * dy + err[1],
+                _wrap(pyaw - float(xd[3])) + err[2],
             )
+            # (A6) active components: the estimate plus the pull; (A8) while walking, the
+            # inactive lateral and angular ones are steered onto the intended pose too (no
+            # feed-forward): a heading left a few degrees off after a curve would otherwise
+            # drift the robot's end sideways for the rest of the walk.
+            gain = self.params.position_gain
+            steer = self.params.steering_gain if f_on else 0.0
             template = (
-                velocity[0] + corr[0] if f_on else 0.0,
-                velocity[1] + corr[1] if lat_on else 0.0,
-                velocity[2] + corr[2] if ang_on else 0.0,
+                velocity[0] + gain * offset[0] if f_on else 0.0,
+                velocity[1] + gain * offset[1] if lat_on else steer * offset[1],
+                velocity[2] + gain * offset[2] if ang_on else steer * offset[2],
             )
-        self.template = self.template_params.saturate(template)
+        template = self.template_params.saturate(template)
+        if self.velocity_limits is not None:
+            forward, backward, lateral, yaw_rate = self.velocity_limits
+            template = (
+                min(max(template[0], -backward), forward),
+                min(max(template[1], -lateral), lateral),
+                min(max(template[2], -yaw_rate), yaw_rate),
+            )
+        self.template = template
         self._template_array = np.array(self.template)
         sample = self.trajectory.step(self.template)
         return PlannerOutput(sample, self.primitive, self._template_array)

@@ -48,6 +48,18 @@ class IntentionEstimatorParameters(Parameters):
     intention_angular_acceleration: float = param(
         0.3, "rad/s^2", "std of the intended angular acceleration", gt=0.0, le=20.0
     )
+    lever_noise: bool = param(
+        False,
+        "-",
+        "the yaw channel's noise includes the lateral force's through the lever "
+        "(hypot(torque_noise_nm, L force_noise_n)); false: torque_noise_nm alone",
+    )
+    skip_repeated_force: bool = param(
+        True,
+        "-",
+        "a horizontal force identical bit for bit to the last tick's (a value held by the "
+        "safety supervisor) is no measurement: the filter only predicts",
+    )
 
 
 @dataclass(frozen=True)
@@ -79,12 +91,33 @@ class AdaptiveFollowerParameters(Parameters):
     rest_evidence_s: float = param(
         0.1, "s", "time below the rest threshold that ends a component", ge=0.0, le=2.0
     )
-    anticipation_s: float = param(
+    belief_cutoff_hz: float = param(
         0.0,
+        "Hz",
+        "the believed primitive's filter reads dX and F through a low-pass at this "
+        "frequency (a walking humanoid's hand jitter is no intent); 0: unfiltered",
+        ge=0.0,
+        le=50.0,
+    )
+    belief_evidence_s: float = param(
+        0.12,
+        "s",
+        "evidence needed to start a component of the believed primitive (the reported one)",
+        ge=0.0,
+        le=2.0,
+    )
+    anticipation_s: float = param(
+        0.3,
         "s",
         "the believed primitive reads the estimate extrapolated this far by its trend",
         ge=0.0,
         le=2.0,
+    )
+    anticipate_rest_only: bool = param(
+        True,
+        "-",
+        "the anticipation only brings the estimate towards zero (a slowing-down read early), "
+        "never away from it",
     )
     trend_smoothing_s: float = param(
         0.1, "s", "time constant of the smoothing of the estimate's trend", gt=0.0, le=2.0
@@ -95,6 +128,14 @@ class AdaptiveFollowerParameters(Parameters):
     position_gain: float = param(
         0.8, "1/s", "rate at which Xd is pulled onto the estimated intended pose", ge=0.0, le=20.0
     )
+    steering_gain: float = param(
+        0.5,
+        "1/s",
+        "while walking, rate at which the inactive lateral and angular components are pulled "
+        "onto the estimated intended pose (0: they stay still, as before)",
+        ge=0.0,
+        le=20.0,
+    )
     combined_ratio: float = param(
         0.2,
         "-",
@@ -102,6 +143,14 @@ class AdaptiveFollowerParameters(Parameters):
         "of the larger (a combined primitive); below, it is dropped",
         ge=0.0,
         le=1.0,
+    )
+
+    leg_limits: bool = param(
+        True,
+        "-",
+        "V kept within the walking generator's velocity limits (when the robot walks), so "
+        "that Xd never runs ahead of what the legs follow; false: only planner.template's "
+        "saturation",
     )
 
     def validate(self) -> None:

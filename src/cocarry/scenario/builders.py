@@ -87,10 +87,26 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
         return CentredProactiveFollower(p.template, p.proactive, centre, period)
     if kind == "passive":
         return PassiveFollower()
-    if kind == "adaptive":
-        return AdaptiveFollower(p.template, p.adaptive, period, scenario.table.length_m)
-    if kind == "learned":
-        return LearnedFollower(p.template, p.learned, period, scenario.table.length_m)
+    if kind in ("adaptive", "learned"):
+        decision = p.adaptive if kind == "adaptive" else p.learned.decision
+        legs = scenario.walking.pattern_generator
+        limits = (
+            (
+                legs.max_forward_velocity_m_s,
+                legs.max_backward_velocity_m_s,
+                legs.max_lateral_velocity_m_s,
+                legs.max_angular_velocity_rad_s,
+            )
+            if scenario.walking.enabled and decision.leg_limits
+            else None
+        )
+        if kind == "adaptive":
+            return AdaptiveFollower(
+                p.template, p.adaptive, period, scenario.table.length_m, velocity_limits=limits
+            )
+        return LearnedFollower(
+            p.template, p.learned, period, scenario.table.length_m, velocity_limits=limits
+        )
     if kind == "oracle":
         if intention is None:
             raise ValueError("the oracle follower needs the partner's intention")

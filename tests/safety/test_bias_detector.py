@@ -124,3 +124,26 @@ def test_a_slow_drift_is_the_known_limit_never_mistaken_for_steps():
     assert not any(c.spike for c in checks)
     assert checks[-1].bias_n == 0.0
     assert checks[-1].force[1] > 25.0  # the drift reaches the law as it is
+
+
+def test_a_noisy_partner_is_never_taken_for_steps_but_a_bias_still_is():
+    # A partner whose force carries 4 N of white noise per tick (the slow noisy partner of
+    # issue 10): one-tick changes of the input of 5.7 N standard deviation, beyond 20 N
+    # every few seconds. The threshold rises with the input's own noise, so 60 s of it give
+    # no step and no bias; a 40 N bias step stands out of that noise and is still found. The
+    # noise comes in with the grasp, over 0.5 s, as the partner's whole wrench does.
+    rng = np.random.default_rng(11)
+    for bias_n, expected in ((0.0, 0.0), (40.0, 40.0)):
+        sensor = _sensor(7)
+        monitor = SensorMonitor(SafetyParameters(), PERIOD, CUTOFF_HZ)
+        checks = []
+        for k in range(int(60.0 / PERIOD)):
+            t = k * PERIOD
+            grip = min(max((t - 1.0) / 0.5, 0.0), 1.0)
+            noise = grip * rng.normal(0.0, 4.0, 2)
+            bias = bias_n if t >= 40.0 else 0.0
+            sensor.push(np.array([noise[0] + bias, noise[1], WEIGHT / 2, 0.0]))
+            checks.append(monitor.check(t, sensor.read(), taring=t < 1.0))
+        before = checks[: int(40.0 / PERIOD)]
+        assert not any(c.spike for c in before)
+        assert abs(checks[-1].bias_n - expected) < 3.0

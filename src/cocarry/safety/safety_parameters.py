@@ -115,6 +115,19 @@ class SafetyParameters(Parameters):
         gt=0.0,
         le=1000.0,
     )
+    step_noise_factor: float = param(
+        4.0,
+        "-",
+        "with a noisy partner the threshold rises to this many times the mean one-tick change "
+        "of the sensor's input (its running mean over step_noise_s): the mean of a 2-D "
+        "Gaussian change is 1.25 standard deviations per axis, so 4 is 5 of them, a false step "
+        "about once in 20 minutes at 200 Hz",
+        gt=0.0,
+        le=100.0,
+    )
+    step_noise_s: float = param(
+        0.25, "s", "time constant of the running mean one-tick change", gt=0.0, le=60.0
+    )
     spike_max_s: float = param(
         0.5,
         "s",

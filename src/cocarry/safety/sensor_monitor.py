@@ -55,7 +55,9 @@ class SensorMonitor:
       input changes from one tick to the next by a few newtons (the table's inertia times
       the hands' change of acceleration, the partner's arm impedance times the change of the
       relative velocity: 12.9 N at most on the population's worst adaptive run). A change
-      of ``w`` within one tick larger than ``step_threshold_n`` is the sensor's own: it is
+      of ``w`` within one tick larger than ``step_threshold_n`` (or, with a noisy partner,
+      than ``step_noise_factor`` times the running mean one-tick change) is the sensor's
+      own: it is
       compensated at once, through the same filter, so the law never sees it and the robot
       does not move under it (no hold, no delay). If the input steps back within
       ``spike_max_s`` it was a spike. If it stays and stays put (the reading's change over
@@ -109,6 +111,9 @@ class SensorMonitor:
         self._filtered = (0.0, 0.0)
         self._step_mid: tuple[float, float] | None = None
         self._implausible_since: float | None = None
+        # The running mean one-tick change of the input [N] (steps excluded), and its gain.
+        self._jump_level = 0.0
+        self._jump_gain = -math.expm1(-period_s / params.step_noise_s)
         #: Steps judged to be real changes of the interaction, not sensor faults.
         self.real_steps = 0
 
@@ -207,7 +212,13 @@ class SensorMonitor:
         wy = (fy - (1.0 - a) * previous[1]) / a
         jx, jy = wx - self._input[0], wy - self._input[1]
         self._input = (wx, wy)
-        if math.hypot(jx, jy) > p.step_threshold_n:
+        jump = math.hypot(jx, jy)
+        # The threshold rises above the floor with the input's own noise (a noisy partner's
+        # one-tick changes), so that noise alone is never taken for a step.
+        threshold = max(p.step_threshold_n, p.step_noise_factor * self._jump_level)
+        if jump <= threshold:
+            self._jump_level += self._jump_gain * (jump - self._jump_level)
+        if jump > threshold:
             if self._step_start is None:
                 self._step_start = time_s
                 self._step_before = previous

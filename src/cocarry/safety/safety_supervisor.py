@@ -135,17 +135,7 @@ class SafetySupervisor:
         self._invalid_since: float | None = None
         self._check: SensorCheck | None = None
         self._tare_text = self._tare_detail  # made once, not every tick
-        self._sensor_flags = [
-            self.flags[name]
-            for name in (
-                "sensor_nan",
-                "sensor_stuck",
-                "sensor_dropout",
-                "sensor_spike",
-                "sensor_bias",
-                "sensor_bad_tare",
-            )
-        ]
+        self._sensor_flags = [self.flags[n] for n in SAFETY_SIGNALS if n.startswith("sensor_")]
         self._sensor_quiet = True
         self._fading = False
 

@@ -16,12 +16,6 @@ Vector = NDArray[np.float64]
 _PRIMITIVES = tuple(Primitive)
 
 
-def _minimum_jerk(x: float) -> tuple[float, float]:
-    """s(x) = 10x^3 - 15x^4 + 6x^5 on [0, 1] and ds/dx."""
-    x = min(max(x, 0.0), 1.0)
-    return x * x * x * (10.0 + x * (-15.0 + 6.0 * x)), 30.0 * x * x * (1.0 - x) ** 2
-
-
 class IntentionScript:
     """The intended pose of X over time, with its derivatives and ground-truth labels.
 
@@ -51,10 +45,16 @@ class IntentionScript:
             end = start + seg.duration_s
             target = np.array(seg.velocity)
             mask = (self.times >= start - 1e-12) & (self.times < end - 1e-12)
-            for k in np.flatnonzero(mask):
-                s, ds = _minimum_jerk((self.times[k] - start) / seg.ramp_s)
-                v_local[k] = previous + s * (target - previous)
-                a_local[k] = ds / seg.ramp_s * (target - previous)
+            # The minimum-jerk ramp s(x) = 10x^3 - 15x^4 + 6x^5 on [0, 1] and ds/dx, on every
+            # sample of the segment at once (a Reset of the live app builds this while the
+            # 200 Hz loop runs). (1 - x)^2 is Python's float power, as in the samples of
+            # earlier versions, so that scripts and logs stay bit for bit the same.
+            x = np.minimum(np.maximum((self.times[mask] - start) / seg.ramp_s, 0.0), 1.0)
+            s = x * x * x * (10.0 + x * (-15.0 + 6.0 * x))
+            rest = np.array([(1.0 - v) ** 2 for v in x.tolist()])
+            ds = 30.0 * x * x * rest
+            v_local[mask] = previous + s[:, None] * (target - previous)
+            a_local[mask] = (ds / seg.ramp_s)[:, None] * (target - previous)
             labels[mask] = _PRIMITIVES.index(Primitive(seg.label))
             previous = v_local[mask][-1] if mask.any() else previous
             start = end

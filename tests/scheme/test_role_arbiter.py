@@ -100,14 +100,14 @@ def test_the_leadership_key_overrides_the_arbiter():
     t = 0.0
     # The partner led, then is relaxed in Stop: the arbiter would take over after idle_s...
     follower.fsm.transition(Primitive.WALK, 0.0)
-    arbiter.step(t, RELEASED, roles, sample, np.zeros(4), relaxed)
+    arbiter.step(t, roles, sample, np.zeros(4), relaxed)
     follower.fsm.transition(Primitive.STOP, 0.1)
     # ...but the operator presses the key at 0.2 s (leader), and again at 0.6 s (follower).
     for k in range(1, 800):
         t = k * 0.005
         state = key if 0.2 <= t < 0.3 or 0.6 <= t < 0.7 else RELEASED
         roles.on_joystick(state, t, sample)
-        arbiter.step(t, state, roles, sample, np.zeros(4), relaxed)
+        arbiter.step(t, roles, sample, np.zeros(4), relaxed)
     assert [s[2] for s in roles.switches] == [Role.LEADER, Role.FOLLOWER]
     assert arbiter.events == []  # silent for override_s after the key
     assert roles.role == Role.FOLLOWER
@@ -118,7 +118,7 @@ def test_hysteresis_and_minimum_time_in_a_role():
     params = RoleArbiterParameters(enabled=True, min_role_s=2.0, resist_s=0.35)
     arbiter = RoleArbiter(params, lambda _: False, goal_xy=(5.0, 0.0))
     follower.fsm.transition(Primitive.WALK, 0.0)
-    arbiter.step(0.0, RELEASED, roles, sample, np.zeros(4), np.zeros(4))
+    arbiter.step(0.0, roles, sample, np.zeros(4), np.zeros(4))
     follower.fsm.transition(Primitive.STOP, 0.0)
     # A relaxed partner nudging towards the goal (+x): the robot's force balances it.
     nudge = np.array([-1.0, 0.0, 0.0, 0.0])
@@ -126,7 +126,7 @@ def test_hysteresis_and_minimum_time_in_a_role():
     while roles.role == Role.FOLLOWER and t < 10.0:
         k += 1
         t = k * 0.005
-        arbiter.step(t, RELEASED, roles, sample, np.zeros(4), nudge)
+        arbiter.step(t, roles, sample, np.zeros(4), nudge)
     assert t == pytest.approx(params.idle_s, abs=0.011)
     # A strong pull at once: no yield before min_role_s, then after resist_s.
     pull = np.array([30.0, 0.0, 0.0, 0.0])
@@ -134,7 +134,7 @@ def test_hysteresis_and_minimum_time_in_a_role():
     while roles.role == Role.LEADER:
         k += 1
         t = k * 0.005
-        arbiter.step(t, RELEASED, roles, sample, np.zeros(4), pull)
+        arbiter.step(t, roles, sample, np.zeros(4), pull)
     assert t - took == pytest.approx(params.min_role_s + params.resist_s, abs=0.011)
     # A brief pull (shorter than resist_s) is not resistance.
     assert len(arbiter.events) == 2
@@ -153,10 +153,10 @@ def test_a_relaxed_pause_without_a_nudge_is_not_a_hand_over():
     roles, follower, sample = _manager()
     arbiter = RoleArbiter(RoleArbiterParameters(enabled=True), lambda _: False, (5.0, 0.0))
     follower.fsm.transition(Primitive.WALK, 0.0)
-    arbiter.step(0.0, RELEASED, roles, sample, np.zeros(4), np.zeros(4))
+    arbiter.step(0.0, roles, sample, np.zeros(4), np.zeros(4))
     follower.fsm.transition(Primitive.STOP, 0.0)
     away = np.array([1.0, 0.0, 0.0, 0.0])  # relaxed, but nudging away from the goal
     for k in range(1, 1200):  # 6 s relaxed in Stop
         force = np.zeros(4) if k < 600 else away
-        arbiter.step(k * 0.005, RELEASED, roles, sample, np.zeros(4), force)
+        arbiter.step(k * 0.005, roles, sample, np.zeros(4), force)
     assert roles.role == Role.FOLLOWER and arbiter.events == []

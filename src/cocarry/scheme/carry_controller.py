@@ -207,7 +207,7 @@ class CarryController:
         self.roles.on_joystick(joystick, time_s, self._desired)
         s = self.law.state
         if self.role_arbiter is not None:
-            self.role_arbiter.step(time_s, joystick, self.roles, self._desired, s.position, force)
+            self.role_arbiter.step(time_s, self.roles, self._desired, s.position, force)
         if self.cue_filter is None:
             observation = PlannerObservation(time_s, s.position, s.velocity, force, joystick)
         else:

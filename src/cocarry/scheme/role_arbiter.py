@@ -37,7 +37,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from cocarry.devices.joystick_state import JoystickState
 from cocarry.parameters import Parameters, param
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.primitive import Primitive
@@ -132,7 +131,6 @@ class RoleArbiter:
     def step(
         self,
         time_s: float,
-        joystick: JoystickState,
         roles: RoleManager,
         sample: DesiredTrajectory,
         position: Vector,
@@ -142,7 +140,6 @@ class RoleArbiter:
 
         Args:
             time_s: Controller time [s].
-            joystick: The input device's state (the key's press is read from ``roles``).
             roles: The role manager, switched here.
             sample: The last Xd (where the next planner starts).
             position: X (x, y, z, yaw), world frame [m, rad].

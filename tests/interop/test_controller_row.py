@@ -26,7 +26,13 @@ def test_the_values_are_those_the_simulator_logs():
 
     def step(*args, **kwargs):  # type: ignore[no-untyped-def]
         out = inner(*args, **kwargs)
-        rows.append(controller_values(out))
+        # The raw vectors in the schema's order, independently of controller_values (which
+        # the run log itself uses): the mapping and the log must both equal them.
+        d = out.desired
+        raw = (out.position, out.velocity, d.position, d.velocity, d.acceleration)
+        raw += (out.equilibrium, out.force_used)
+        rows.append(np.concatenate(raw).tolist())
+        assert controller_values(out) == rows[-1]
         return out
 
     sim.controller.step = step  # type: ignore[method-assign]

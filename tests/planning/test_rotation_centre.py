@@ -80,7 +80,8 @@ def test_the_centred_follower_reads_a_slow_turn_the_paper_misses():
     centred = CentredProactiveFollower(template, thresholds, centre, PERIOD)
     assert _slow_turn(paper) == {Primitive.STOP}
     assert Primitive.TURN in _slow_turn(centred)
-    assert centred.heading_lag_rad < 0.3  # it turned with the partner, not 0.1 rad/s behind
+    # Not turning at all would leave 0.30 rad after 3 s; it lags 0.054 rad (measured).
+    assert centred.heading_lag_rad < 0.1
 
 
 def test_the_centred_follower_is_selectable_by_name():

@@ -93,12 +93,10 @@ def test_a_real_push_of_30_n_is_never_flagged_and_passes_unchanged():
 def test_the_same_push_with_a_30_n_bias_step_is_told_apart():
     checks, truth = _feed(_push, lambda t: 30.0 if t >= 4.0 else 0.0)
     used = np.array([c.force[0] for c in checks])
-    late = slice(int(4.6 / PERIOD), None)
     assert 28.0 <= checks[-1].bias_n <= 32.0
-    # Compensated through the sensor's filter from the first tick: within the noise of the
-    # reading it would have given without the bias.
-    assert np.abs(used[int(4.0 / PERIOD) :] - truth[int(4.0 / PERIOD) :]).max() < 3.0
-    assert np.abs(used[late] - truth[late]).max() < 3.0
+    # Compensated through the sensor's filter from the first tick: the reading the law gets is
+    # the one it would have had without the bias (the same noise), to 0.07 N measured.
+    assert np.abs(used[int(4.0 / PERIOD) :] - truth[int(4.0 / PERIOD) :]).max() < 0.5
 
 
 def test_a_spike_steps_back_and_leaves_no_bias():

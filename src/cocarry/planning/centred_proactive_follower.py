@@ -52,6 +52,8 @@ class CentredProactiveFollower(ProactiveFollower):
         follower: Thresholds of III.C.
         centre: The estimator's parameters.
         period_s: Control period [s].
+        name: The name it reports (``proactive`` when the paper's follower was asked for
+            with ``planner.rotation_centre.mode = "estimated"``).
     """
 
     name = "centred"
@@ -62,8 +64,10 @@ class CentredProactiveFollower(ProactiveFollower):
         follower: FollowerParameters,
         centre: RotationCentreParameters,
         period_s: float,
+        name: str = "centred",
     ) -> None:
         super().__init__(template, follower, period_s)
+        self.name = name
         self.centre_params = centre
         self.centre = RotationCentreEstimator(centre, period_s)
         self.heading_lag_rad = 0.0

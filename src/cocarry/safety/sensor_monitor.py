@@ -216,8 +216,6 @@ class SensorMonitor:
         # The threshold rises above the floor with the input's own noise (a noisy partner's
         # one-tick changes), so that noise alone is never taken for a step.
         threshold = max(p.step_threshold_n, p.step_noise_factor * self._jump_level)
-        if jump <= threshold:
-            self._jump_level += self._jump_gain * (jump - self._jump_level)
         if jump > threshold:
             if self._step_start is None:
                 self._step_start = time_s
@@ -231,8 +229,10 @@ class SensorMonitor:
                     # It stepped back: a spike, over.
                     self._pending = (0.0, 0.0)
                     self._step_start = None
-        elif self._step_start is not None:
-            self._judge(time_s, fx, fy)
+        else:
+            self._jump_level += self._jump_gain * (jump - self._jump_level)
+            if self._step_start is not None:
+                self._judge(time_s, fx, fy)
         # The compensation, through the sensor's own filter.
         ix = self._accepted[0] + self._pending[0]
         iy = self._accepted[1] + self._pending[1]

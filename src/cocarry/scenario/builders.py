@@ -79,7 +79,9 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     period = scenario.control.period_s
     if kind == "proactive":
         if p.rotation_centre.mode == "estimated":
-            return CentredProactiveFollower(p.template, p.proactive, p.rotation_centre, period)
+            return CentredProactiveFollower(
+                p.template, p.proactive, p.rotation_centre, period, name="proactive"
+            )
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "centred":
         # The proactive follower turning about the estimated centre, whatever the mode says.

@@ -174,16 +174,13 @@ class RunMonitor:
         # first, from the mapping the bag replay shares (X, dX, Xd, dXd, ddXd, X0, F).
         values: list[float] = [time_s]
         values += controller_values(out)
-        position = values[1:5]
-        velocity = values[5:9]
-        desired_velocity = values[13:17]
-        force = values[25:29]
+        # Read in place: X_yaw, dX_x, dX_y, dXd_x, dXd_y, F_x, F_y (controller_row's order).
+        x_yaw, vx, vy = values[4], values[5], values[6]
+        dxd_x, dxd_y, force_x, force_y = values[13], values[14], values[25], values[26]
         wrench = (
             partner_wrench.tolist() if isinstance(partner_wrench, np.ndarray) else partner_wrench
         )
-        x_yaw = position[3]
         cf, sf = math.cos(x_yaw), math.sin(x_yaw)
-        vx, vy = velocity[0], velocity[1]
         hx, hy = float(wrench[0]), float(wrench[1])
         v_frontal = cf * vx + sf * vy
         # The host's own signals: numpy arrays or lists of floats.
@@ -205,8 +202,8 @@ class RunMonitor:
         values += out.template.tolist()
         values += (
             v_frontal,
-            cf * desired_velocity[0] + sf * desired_velocity[1],
-            cf * force[0] + sf * force[1],
+            cf * dxd_x + sf * dxd_y,
+            cf * force_x + sf * force_y,
             -self._damping_xy * v_frontal,
             cf * hx + sf * hy,
             1.0 if contacts.table else 0.0,

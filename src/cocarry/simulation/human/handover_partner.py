@@ -115,7 +115,7 @@ class HandoverPartner(ImpedanceHuman):
             gy = self.goal_xy[1] - float(pose[1])
             norm = math.hypot(gx, gy)
             if norm > 0.0:
-                wrench = list(wrench)
+                # step_values returns a new list every tick: pushed on in place.
                 px, py = self.push_n * gx / norm, self.push_n * gy / norm
                 wrench[0] += px
                 wrench[1] += py

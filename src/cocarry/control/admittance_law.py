@@ -52,15 +52,23 @@ class AdmittanceLaw:
             raise InvalidParameter("control.period_s", period_s, "a finite number > 0 in [s]")
         self.gains = gains
         self.period_s = period_s
-        self._k = gains.stiffness
-        self._b = gains.damping
+        self._set_factors(gains.stiffness, gains.damping)
+        self.mass = np.zeros(4)
+        self.state = AdmittanceState()
+        #: X0 of (4) at the last step, from its drive (Xd on axes where K = 0).
+        self.last_equilibrium = np.zeros(4)
+        self._mass_list = [0.0] * 4
+
+    def _set_factors(self, stiffness: Vector, damping: Vector) -> None:
+        """K, B and the per-step factors of (3) derived from them (and their float copies)."""
+        self._k = stiffness
+        self._b = damping
+        period_s = self.period_s
         rate = self._k / self._b
         # phi = (1 - exp(-a dt)) / a, the ZOH integral of exp(-a t) over one period (dt if a = 0).
         with np.errstate(divide="ignore", invalid="ignore"):
             phi = np.where(rate > 0.0, -np.expm1(-rate * period_s) / rate, period_s)
         self._gain_per_step = phi / self._b
-        self.mass = np.zeros(4)
-        self.state = AdmittanceState()
         self._inverse_k = np.where(self._k > 0.0, 1.0 / np.where(self._k > 0.0, self._k, 1.0), 0.0)
         self._no_k = (self._k <= 0.0).astype(float)
         self._inverse_b = 1.0 / self._b
@@ -70,9 +78,6 @@ class AdmittanceLaw:
         self._ib_list = self._inverse_b.tolist()
         self._ik_list = self._inverse_k.tolist()
         self._nk_list = self._no_k.tolist()
-        #: X0 of (4) at the last step, from its drive (Xd on axes where K = 0).
-        self.last_equilibrium = np.zeros(4)
-        self._mass_list = [0.0] * 4
 
     def set_mass(self, mass: Vector) -> None:
         """Set the predicted inertia M per axis used in (4)."""

@@ -3,15 +3,12 @@
 The paper's K and B are constant (Table II). This law is the same per-axis rule, exactly
 discretised over a period for held inputs, whose K and B are set before each step by a gain
 schedule (:class:`cocarry.control.confidence_impedance.ConfidenceImpedance`). A change of
-gains re-runs :class:`AdmittanceLaw`'s own set-up for the new K and B, keeping the state
-(X, dX), the inertia M and the last X0, so that the two laws can never compute their
-per-step factors differently.
+gains re-derives the per-step factors with :class:`AdmittanceLaw`'s own method
+(``_set_factors``), the state (X, dX), the inertia M and the last X0 untouched, so that the
+two laws can never compute their factors differently.
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
-from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,15 +18,6 @@ from cocarry.control.admittance_law import AdmittanceLaw
 from cocarry.errors import InvalidParameter
 
 Vector = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class _AxisGains:
-    """K and B per axis (x, y, z, yaw): all that AdmittanceLaw's set-up reads of its gains
-    (``stiffness`` and ``damping``), without Table II's equal x and y."""
-
-    stiffness: Vector
-    damping: Vector
 
 
 class VariableAdmittanceLaw(AdmittanceLaw):
@@ -53,8 +41,5 @@ class VariableAdmittanceLaw(AdmittanceLaw):
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "4 finite K and 4 finite B")
         if np.any(k < 0.0) or np.any(b <= 0.0):
             raise InvalidParameter("gains", [k.tolist(), b.tolist()], "K >= 0 and B > 0")
-        gains, state, mass, x0 = self.gains, self.state, self.mass, self.last_equilibrium
-        AdmittanceLaw.__init__(self, cast(AdmittanceGains, _AxisGains(k, b)), self.period_s)
-        self.gains, self.state, self.last_equilibrium = gains, state, x0
-        self.set_mass(mass)
+        self._set_factors(k, b)
         self.stiffness, self.damping = k.copy(), b.copy()

@@ -104,12 +104,8 @@ class SafetySupervisor:
         self.motion = MotionLimiter(params, period_s)
         m = p.walking_margin
         if walking is not None:
-            limits = (
-                m * walking.max_forward_velocity_m_s,
-                m * walking.max_backward_velocity_m_s,
-                m * walking.max_lateral_velocity_m_s,
-                m * walking.max_angular_velocity_rad_s,
-            )
+            forward, backward, lateral, yaw = walking.velocity_limits()
+            limits = (m * forward, m * backward, m * lateral, m * yaw)
         else:
             limits = (p.max_speed_m_s, p.max_speed_m_s, p.max_speed_m_s, p.max_yaw_rate_rad_s)
         self.desired_limiter = DesiredLimiter(*limits, p.walking_acceleration_m_s2, period_s)

@@ -91,15 +91,10 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
         return PassiveFollower()
     if kind in ("adaptive", "learned"):
         decision = p.adaptive if kind == "adaptive" else p.learned.decision
-        legs = scenario.walking.pattern_generator
+        legs = scenario.walking
         limits = (
-            (
-                legs.max_forward_velocity_m_s,
-                legs.max_backward_velocity_m_s,
-                legs.max_lateral_velocity_m_s,
-                legs.max_angular_velocity_rad_s,
-            )
-            if scenario.walking.enabled and decision.leg_limits
+            legs.pattern_generator.velocity_limits()
+            if legs.enabled and decision.leg_limits
             else None
         )
         if kind == "adaptive":

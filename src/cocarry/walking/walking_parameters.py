@@ -185,6 +185,16 @@ class WalkingParameters(Parameters):
                 "smaller than the box's lateral span and its forward and backward extents",
             )
 
+    def velocity_limits(self) -> tuple[float, float, float, float]:
+        """The reference velocity limits: forward, backward, lateral [m/s] and yaw rate
+        [rad/s], each a magnitude (what a planner asking the legs must stay within)."""
+        return (
+            self.max_forward_velocity_m_s,
+            self.max_backward_velocity_m_s,
+            self.max_lateral_velocity_m_s,
+            self.max_angular_velocity_rad_s,
+        )
+
     def min_separation_m(self, relative_yaw_rad: float) -> float:
         """Lateral distance between the centres of two feet, along one foot's y axis, that
         keeps their soles apart when the other foot is turned by ``relative_yaw_rad``.

@@ -16,6 +16,7 @@ from typing import Protocol
 
 import numpy as np
 
+from cocarry.angles import wrap_angle
 from cocarry.errors import InvalidParameter
 from cocarry.planning.adaptive_parameters import AdaptiveFollowerParameters
 from cocarry.planning.component_gate import ComponentGate
@@ -220,7 +221,7 @@ class AdaptiveFollower(Planner):
             offset = (
                 c * dx + s * dy + err[0],
                 -s * dx + c * dy + err[1],
-                _wrap(pyaw - float(xd[3])) + err[2],
+                wrap_angle(pyaw - float(xd[3])) + err[2],
             )
             # (A6) active components: the estimate plus the pull; (A8) while walking, the
             # inactive lateral and angular ones are steered onto the intended pose too (no
@@ -261,10 +262,6 @@ class AdaptiveFollower(Planner):
             "intent_v_lateral": e.velocity[1],
             "intent_v_angular": e.velocity[2],
         }
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 __all__ = ["AdaptiveFollower", "IntentionSource", "primitive_of"]

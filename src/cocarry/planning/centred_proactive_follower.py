@@ -28,6 +28,7 @@ import math
 
 import numpy as np
 
+from cocarry.angles import wrap_angle
 from cocarry.planning.planner import PlannerObservation, PlannerOutput
 from cocarry.planning.planner_parameters import FollowerParameters, TemplateParameters
 from cocarry.planning.primitive import Primitive
@@ -38,10 +39,6 @@ from cocarry.planning.rotation_centre_estimator import (
 )
 
 _TURNING = (Primitive.TURN, Primitive.WALK_TURN)
-
-
-def _wrap(angle: float) -> float:
-    return math.remainder(angle, math.tau)
 
 
 class CentredProactiveFollower(ProactiveFollower):
@@ -83,7 +80,7 @@ class CentredProactiveFollower(ProactiveFollower):
         desired = self.trajectory.sample.position
         p = self.centre_params
         # What the partner has turned and shifted that the plan has not.
-        self.heading_lag_rad = _wrap(yaw - float(desired[3]))
+        self.heading_lag_rad = wrap_angle(yaw - float(desired[3]))
         yaw_d = float(desired[3])
         ex = float(observation.position[0]) - float(desired[0])
         ey = float(observation.position[1]) - float(desired[1])

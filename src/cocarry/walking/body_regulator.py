@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from cocarry.angles import wrap_angle
 from cocarry.errors import InvalidParameter
 from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 from cocarry.walking.walking_state import WalkingState
@@ -19,10 +20,6 @@ def _dead_zone(error: float, width: float) -> float:
 
 def _clamp(value: float, limit: float) -> float:
     return min(max(value, -limit), limit)
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
 class BodyFollowsHandsRegulator:
@@ -118,7 +115,7 @@ class BodyFollowsHandsRegulator:
         yaw = walking_state.body_yaw
         c, s = math.cos(yaw), math.sin(yaw)
         ex, ey = c * ex_w + s * ey_w, -s * ex_w + c * ey_w
-        eyaw = _wrap(hyaw - walking_state.feet_yaw)
+        eyaw = wrap_angle(hyaw - walking_state.feet_yaw)
         self.error_local = (ex, ey, eyaw)
 
         dt = 0.0 if self._last_time is None else walking_state.time_s - self._last_time
@@ -190,7 +187,7 @@ class BodyFollowsHandsRegulator:
         raw = (
             (hands[0] - last[0]) / dt,
             (hands[1] - last[1]) / dt,
-            _wrap(hands[2] - last[2]) / dt,
+            wrap_angle(hands[2] - last[2]) / dt,
         )
         tau = self.params.feedforward_time_constant_s
         k = dt / (tau + dt)

@@ -9,6 +9,7 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import NDArray
 
+from cocarry.angles import wrap_angle
 from cocarry.errors import CocarryError, InvalidParameter
 from cocarry.walking.footstep import Footstep
 from cocarry.walking.footstep_orientation_qp import FootstepOrientationQP
@@ -31,10 +32,6 @@ FloatArray = NDArray[np.float64]
 _EMERGENCY_POLE = 3.0
 #: How many steps a stop may be deferred when the earliest one is infeasible.
 _STOP_DEFERRALS = 2
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
 def _read_only(array: FloatArray) -> FloatArray:
@@ -264,13 +261,15 @@ class WalkingPatternGenerator:
             measured = self._measured_feet
             if measured is not None:
                 mx, my, myaw = (float(v) for v in measured[side])
-                self.last_landing_error = np.array([mx - tx, my - ty, _wrap(myaw - tyaw)])
+                self.last_landing_error = np.array([mx - tx, my - ty, wrap_angle(myaw - tyaw)])
                 if self.feedback_moves_com:
                     self._move_com_rigidly((tx, ty), (mx, my), float(self.last_landing_error[2]))
                 for foot in (FootSide.LEFT, FootSide.RIGHT):
                     fx, fy, fyaw = (float(v) for v in measured[foot])
                     yaw = float(self.feet[foot][3])  # kept continuous (not wrapped)
-                    self.feet[foot] = _read_only(np.array([fx, fy, 0.0, yaw + _wrap(fyaw - yaw)]))
+                    self.feet[foot] = _read_only(
+                        np.array([fx, fy, 0.0, yaw + wrap_angle(fyaw - yaw)])
+                    )
         return new
 
     def _move_com_rigidly(

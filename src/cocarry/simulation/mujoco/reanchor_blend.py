@@ -20,11 +20,8 @@ import math
 
 import numpy as np
 
+from cocarry.angles import wrap_angle
 from cocarry.errors import InvalidParameter
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 class ReanchorBlend:
@@ -76,7 +73,7 @@ class ReanchorBlend:
         c, s = math.cos(yaw_rad), math.sin(yaw_rad)
         r = moved_pivot - pivot
         after = pivot + np.array([c * r[0] - s * r[1], s * r[0] + c * r[1]]) + translation
-        self.yaw_rad = _wrap(self.yaw_rad + float(yaw_rad))
+        self.yaw_rad = wrap_angle(self.yaw_rad + float(yaw_rad))
         self.pivot_world = pivot
         self.translation_world = after - pivot
 

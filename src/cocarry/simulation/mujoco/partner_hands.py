@@ -5,6 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from cocarry.angles import wrap_angle
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel
 from cocarry.simulation.mujoco.mujoco_parameters import PartnerImpedanceParameters
 from cocarry.simulation.mujoco.table_grasp import TABLE_BODY, weld_at_current_pose
@@ -29,11 +30,6 @@ HAND_ACTUATORS = (
     "partner_torque_pitch",
     "partner_torque_roll",
 )
-
-
-def wrap_angle(angle_rad: float) -> float:
-    """``angle_rad`` wrapped to [-pi, pi)."""
-    return float((angle_rad + np.pi) % (2 * np.pi) - np.pi)
 
 
 def hand_limits(parameters: PartnerImpedanceParameters) -> np.ndarray:
@@ -245,7 +241,7 @@ class PartnerHands:
             p = self.parameters
             yaw = float(data.qpos[self._qpos[3]])
             # the yaw hinge is unbounded: the target taken within half a turn of it
-            yaw_target = yaw + wrap_angle(self._yaw_target - yaw)
+            yaw_target = yaw + wrap_angle(float(self._yaw_target - yaw))
             ctrl[:3] = (
                 self._stiffness * self._position_target_world
                 + self._damping * self._velocity_target_world

@@ -91,3 +91,14 @@ def test_the_centred_follower_is_selectable_by_name():
     follower = build_follower(load_scenario("turn_in_place"), "centred", None)
     assert isinstance(follower, CentredProactiveFollower)
     assert follower.name == "centred"
+
+
+def test_the_pose_cues_switch_off_at_zero():
+    # With the three lag times at 0 only the estimated centre is left: the slow turn about X
+    # (where the centre is already right) is missed, as by the paper's follower.
+    template, thresholds = TemplateParameters(), FollowerParameters()
+    centre = RotationCentreParameters(
+        mode="estimated", heading_lag_s=0.0, frontal_lag_s=0.0, lateral_lag_s=0.0
+    )
+    follower = CentredProactiveFollower(template, thresholds, centre, PERIOD)
+    assert _slow_turn(follower) == {Primitive.STOP}

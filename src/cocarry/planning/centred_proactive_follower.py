@@ -88,10 +88,11 @@ class CentredProactiveFollower(ProactiveFollower):
         cx = float(observation.position[0]) + c * d - (float(desired[0]) + math.cos(yaw_d) * d)
         cy = float(observation.position[1]) + s * d - (float(desired[1]) + math.sin(yaw_d) * d)
         self.lateral_lag_m = -s * cx + c * cy
-        w_cue = w + self.heading_lag_rad / p.heading_lag_s
+        # A lag time of 0 turns its cue off (the estimated centre alone).
+        w_cue = w + (self.heading_lag_rad / p.heading_lag_s if p.heading_lag_s > 0.0 else 0.0)
         # The cues are read at the centre: a turn about it shows no sideways motion there, so
         # it is read as a turn, not as a side step (at d = 0 the paper's cues exactly).
-        lateral = w * d + self.lateral_lag_m / p.lateral_lag_s
+        lateral = w * d + (self.lateral_lag_m / p.lateral_lag_s if p.lateral_lag_s > 0.0 else 0.0)
         velocity = observation.velocity.copy()
         velocity[0] -= s * lateral
         velocity[1] += c * lateral
@@ -111,6 +112,7 @@ class CentredProactiveFollower(ProactiveFollower):
             and self.fsm.time_in_state(observation.time_s) > 0.0
             and current.active_components[0]
             and self.template[0] != 0.0
+            and p.frontal_lag_s > 0.0
         ):
             # A self-transition: V also closes the frontal offset the plan has left behind,
             # never reversing the walk.

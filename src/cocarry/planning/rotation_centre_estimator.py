@@ -51,8 +51,8 @@ class RotationCentreParameters(Parameters):
         2.0,
         "s",
         "centred follower: the heading X has turned away from Xd counts as a yaw rate of "
-        "lag / heading_lag_s in its cues and its V (a slow turn the velocity cue misses)",
-        gt=0.0,
+        "lag / heading_lag_s in its cues and its V (a slow turn the velocity cue misses); 0: off",
+        ge=0.0,
         le=60.0,
     )
     frontal_lag_s: float = param(
@@ -60,15 +60,15 @@ class RotationCentreParameters(Parameters):
         "s",
         "centred follower: on a self-transition of a walking primitive, V's frontal speed "
         "gains the frontal offset of X from Xd over frontal_lag_s (the paper keeps the "
-        "offset, and its spring force, for the whole walk)",
-        gt=0.0,
+        "offset, and its spring force, for the whole walk); 0: off",
+        ge=0.0,
     )
     lateral_lag_s: float = param(
         60.0,
         "s",
         "centred follower: the sideways offset of the centre from Xd's counts as a lateral "
-        "speed of offset / lateral_lag_s in its cues",
-        gt=0.0,
+        "speed of offset / lateral_lag_s in its cues; 0: off",
+        ge=0.0,
         le=60.0,
     )
 

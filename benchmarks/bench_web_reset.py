@@ -48,6 +48,9 @@ async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
     for _ in range(ticks):
         run.tick()
     fill_cpu = time.process_time() - fill_start
+    # A real 5-minute run wrote its parts as they came (one a second); the fill above queued
+    # them all at once, so they are written before the clock starts.
+    logs[-1].drain()
     lateness: list[tuple[float, float]] = []
     loop = RealtimeLoop(run, 30.0, lambda frame: None)
     record = loop.statistics.record

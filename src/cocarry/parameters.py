@@ -8,6 +8,7 @@ unknown keys and names the source file and dotted key in every error.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 import typing
@@ -93,6 +94,13 @@ def _check_number(key: str, value: Any, meta: Mapping[str, Any], kind: str, sour
             raise InvalidParameter(key, value, _describe(meta, kind), source)
 
 
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    """The resolved annotations of a parameter class (resolved once: a live Reset builds
+    dozens of parameter sets while the 200 Hz loop runs)."""
+    return typing.get_type_hints(cls)
+
+
 def _resolve_type(tp: Any) -> tuple[Any, bool]:
     """Return (inner type, optional) of a possibly ``X | None`` annotation."""
     origin = typing.get_origin(tp)
@@ -109,7 +117,7 @@ class Parameters:
     _source: ClassVar[str | None] = None
 
     def __post_init__(self) -> None:
-        hints = typing.get_type_hints(type(self))
+        hints = _type_hints(type(self))
         for f in dataclasses.fields(self):  # type: ignore[arg-type]
             value = getattr(self, f.name)
             converted = _validate(f.name, value, hints[f.name], f.metadata, None)

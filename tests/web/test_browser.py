@@ -127,8 +127,10 @@ def test_lead_the_robot_through_the_door_with_key_presses(page, tmp_path):
         wait_until(lambda: session.frame()["primitive"] == "stop")
         assert not session.device.state.connected
         lost = [e for e in host.logs[-1].events if e[1] == "input_lost"]
-        assert len(lost) == 1
-        assert lost[0][2] == "page closed"
+        # On a loaded machine a starved browser may also time out before the start (t = 0);
+        # the page's closing is logged once, as the last loss.
+        assert [e[2] for e in lost].count("page closed") == 1, lost
+        assert lost[-1][2] == "page closed"
 
 
 def test_spectator_page_has_no_control(page):

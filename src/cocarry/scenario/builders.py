@@ -7,6 +7,7 @@ input device and the partner's intention here, so they are identical across host
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -35,6 +36,7 @@ from cocarry.planning.sequence_planner import SequencePlanner
 from cocarry.safety.safety_supervisor import SafetySupervisor
 from cocarry.scenario.scenario import FOLLOWERS, Scenario
 from cocarry.scene.intention_script import IntentionScript
+from cocarry.scene.intention_segment import IntentionSegment
 from cocarry.scheme.carry_controller import CarryController
 from cocarry.scheme.role import Role
 from cocarry.scheme.role_arbiter import RoleArbiter
@@ -70,7 +72,22 @@ def initial_pose(scenario: Scenario) -> np.ndarray:
 
 
 def build_intention(scenario: Scenario) -> IntentionScript:
-    return IntentionScript(scenario.intention, initial_pose(scenario), scenario.control.period_s)
+    """The partner's scripted intention, sampled at control rate.
+
+    The script is immutable (read-only arrays), so the last few are kept and shared: a live
+    Reset, which rebuilds the same scenario while the 200 Hz loop runs, then costs nothing.
+    """
+    x, y, yaw = scenario.robot.initial_pose
+    return _intention_script(
+        scenario.intention, (x, y, scenario.table.height_m, yaw), scenario.control.period_s
+    )
+
+
+@functools.lru_cache(maxsize=4)
+def _intention_script(
+    segments: tuple[IntentionSegment, ...], pose: tuple[float, float, float, float], period_s: float
+) -> IntentionScript:
+    return IntentionScript(segments, np.array(pose), period_s)
 
 
 def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory | None) -> Planner:

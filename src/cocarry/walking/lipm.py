@@ -73,12 +73,13 @@ class LinearInvertedPendulum:
         Ps = np.zeros((3, horizon, 3))
         Pu = np.zeros((3, horizon, horizon))
         Ak = np.eye(3)
+        # Effect of jerk i on sample k + 1 is A^(k - i) B: each power computed once.
+        effects = [np.linalg.matrix_power(A, j) @ B for j in range(horizon)]
         for k in range(horizon):
             Ak = A @ Ak
             Ps[:, k, :] = Ak
-            # Effect of jerk i on sample k + 1 is A^(k - i) B.
             for i in range(k + 1):
-                Pu[:, k, i] = np.linalg.matrix_power(A, k - i) @ B
+                Pu[:, k, i] = effects[k - i]
         out = {
             "position": (Ps[0], Pu[0]),
             "velocity": (Ps[1], Pu[1]),

@@ -109,6 +109,11 @@ class ParquetSessionLog(SessionLog):
         self._queue.put(json.dumps(record) + "\n")
         self._events_written += 1
 
+    def drain(self) -> None:
+        """Block until every chunk and event handed to the writer so far is on disk (the
+        rows of a chunk not yet full stay buffered)."""
+        self._queue.join()
+
     def close(self) -> None:
         if self._closed:
             return
@@ -139,15 +144,18 @@ class ParquetSessionLog(SessionLog):
     def _write_parts(self) -> None:
         while True:
             item = self._queue.get()
-            if item is None:
-                return
-            if isinstance(item, str):
-                self._events.write(item)
-                self._events.flush()
-                os.fsync(self._events.fileno())
-                continue
-            write_part(self.folder, self._parts, rows_to_frame(item), self.metadata)
-            self._parts += 1
+            try:
+                if item is None:
+                    return
+                if isinstance(item, str):
+                    self._events.write(item)
+                    self._events.flush()
+                    os.fsync(self._events.fileno())
+                    continue
+                write_part(self.folder, self._parts, rows_to_frame(item), self.metadata)
+                self._parts += 1
+            finally:
+                self._queue.task_done()
 
 
 def _join_at_low_priority(folder: Path) -> None:

@@ -8,7 +8,6 @@ unknown keys and names the source file and dotted key in every error.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 import types
 import typing
@@ -94,11 +93,16 @@ def _check_number(key: str, value: Any, meta: Mapping[str, Any], kind: str, sour
             raise InvalidParameter(key, value, _describe(meta, kind), source)
 
 
-@functools.cache
+_TYPE_HINTS: dict[type, dict[str, Any]] = {}
+
+
 def _type_hints(cls: type) -> dict[str, Any]:
     """The resolved annotations of a parameter class (resolved once: a live Reset builds
     dozens of parameter sets while the 200 Hz loop runs)."""
-    return typing.get_type_hints(cls)
+    hints = _TYPE_HINTS.get(cls)
+    if hints is None:
+        hints = _TYPE_HINTS[cls] = typing.get_type_hints(cls)
+    return hints
 
 
 def _resolve_type(tp: Any) -> tuple[Any, bool]:

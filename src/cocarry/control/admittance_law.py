@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 from numpy.typing import NDArray
 
 from cocarry.control.admittance_gains import AdmittanceGains
@@ -33,6 +34,8 @@ class AdmittanceState:
         return AdmittanceState(self.position.copy(), self.velocity.copy())
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class AdmittanceLaw:
     """Per-axis admittance (3) with the equilibrium trajectory (4).
 

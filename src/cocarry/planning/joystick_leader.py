@@ -5,6 +5,8 @@ from __future__ import annotations
 import logging
 from collections import deque
 
+from mypy_extensions import mypyc_attr
+
 from cocarry.devices.joystick_state import Button, JoystickState
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.planner import PlannerObservation
@@ -45,6 +47,8 @@ def command_from_joystick(
     return P.STOP, (0.0, 0.0, 0.0)
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class JoystickLeader(TemplatePlanner):
     """Leads the dyad from the operator's d-pad.
 

@@ -10,6 +10,7 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 from numpy.typing import NDArray
 
 from cocarry.devices.joystick_state import RELEASED, JoystickState
@@ -47,6 +48,8 @@ class PlannerOutput:
     template: Vector = field(default_factory=lambda: np.zeros(3))
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class Planner(ABC):
     """A source of desired trajectories."""
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from mypy_extensions import mypyc_attr
+
 from cocarry.errors import ForbiddenTransition
 from cocarry.planning.haptic_cues import Cue, CueReading, read_cues
 from cocarry.planning.planner import PlannerObservation
@@ -44,6 +46,8 @@ FOLLOWER_RULES: tuple[CueRule, ...] = (
 )
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class ProactiveFollower(TemplatePlanner):
     """Guesses the partner's intended motion as a primitive sequence (III.C).
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from abc import abstractmethod
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 
 from cocarry.planning.desired_trajectory import DesiredTrajectory
 from cocarry.planning.planner import Planner, PlannerObservation, PlannerOutput
@@ -16,6 +17,8 @@ from cocarry.planning.transition_graph import DEFAULT_GRAPH, TransitionGraph
 from cocarry.planning.velocity_filter import omega_from_rise_time
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class TemplatePlanner(Planner):
     """A planner whose output is a primitive sequence and a piecewise-constant template V.
 

@@ -7,12 +7,15 @@ from collections.abc import Callable
 from typing import Any
 
 import pandas as pd
+from mypy_extensions import mypyc_attr
 
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.run_monitor import RunMonitor
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class SimulationHost(ABC):
     """Steps a scenario until it ends, recording one log row per control tick.
 

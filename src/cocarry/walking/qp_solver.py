@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 from numpy.typing import NDArray
 
 from cocarry.errors import InvalidParameter
@@ -47,6 +48,8 @@ def _checked(x: Any, ok: bool, status: str, iterations: int, n: int) -> QPResult
     return QPResult(x, ok, status, iterations)
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class QPSolver:
     """Base class of the dense QP backends.
 

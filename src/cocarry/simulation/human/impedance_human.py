@@ -7,6 +7,7 @@ from collections import deque
 from collections.abc import Sequence
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 from numpy.typing import NDArray
 
 from cocarry.control.axes import STANDARD_GRAVITY
@@ -20,6 +21,8 @@ from cocarry.simulation.noise_block import NoiseBlock
 Vector = NDArray[np.float64]
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class ImpedanceHuman(PartnerModel):
     """A partner that leads along a scripted intention, then follows when the robot leads.
 

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from mypy_extensions import mypyc_attr
 from numpy.typing import NDArray
 
 from cocarry.planning.primitive import Primitive
@@ -23,6 +24,8 @@ class GraspState:
     velocity: Vector
 
 
+# Compiled by mypyc (tools/build_compiled.py): subclasses elsewhere stay interpreted.
+@mypyc_attr(allow_interpreted_subclasses=True)
 class PartnerModel(ABC):
     """Produces the wrench the partner applies at its grasp point, every control tick."""
 

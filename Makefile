@@ -10,7 +10,7 @@ TESTS ?=
 # `make run ARGS="side_step --seed 3"`: another scenario or options.
 ARGS ?=
 
-.PHONY: setup run test lint typecheck bench bench-quick figures compare clean
+.PHONY: setup run test lint typecheck bench bench-quick figures compare clean fast pure
 
 setup:
 	@$(UV) sync --frozen
@@ -42,6 +42,16 @@ figures: setup
 
 compare: setup
 	$(UV) run --frozen cocarry compare
+
+# Opt-in: the dyad run's hot modules compiled with mypyc into extension modules next to their
+# sources (needs a C compiler; without one, a notice and the pure modules). An edited source
+# makes the whole build unused until the next `make fast` (`cocarry --version` tells which
+# runs); `make pure` removes it. tools/build_compiled.py, docs/results.md (issue 9).
+fast: setup
+	$(UV) run --frozen python tools/build_compiled.py
+
+pure: setup
+	$(UV) run --frozen python tools/build_compiled.py --clean
 
 clean:
 	rm -rf runs .pytest_cache .mypy_cache .ruff_cache

@@ -5,6 +5,8 @@ admittance law (Section II), ``planning`` the primitive-based planners (Sections
 ``simulation`` the hosts that drive them, ``analysis`` the logs, metrics and figures.
 """
 
+# First: decides whether the compiled (mypyc) modules or their sources are imported.
+from cocarry import _compiled as _compiled
 from cocarry.errors import (
     CocarryError,
     ForbiddenTransition,

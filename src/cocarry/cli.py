@@ -10,7 +10,7 @@ import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from cocarry import __version__
+from cocarry import __version__, _compiled
 from cocarry.errors import CocarryError
 from cocarry.scenario.loader import DEFAULT_SCENARIO, shipped_scenarios
 from cocarry.scenario.scenario import FOLLOWERS
@@ -314,7 +314,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="cocarry",
         description="A humanoid robot carrying a table with a person, proactively.",
     )
-    parser.add_argument("--version", action="version", version=f"cocarry {__version__}")
+    parser.add_argument(
+        "--version", action="version", version=f"cocarry {__version__} ({_compiled.STATUS})"
+    )
     parser.add_argument(
         "-v",
         "--verbose",

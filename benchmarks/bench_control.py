@@ -1,7 +1,8 @@
 """Benchmark of the control scheme on the dyad simulator.
 
 Run: ``OMP_NUM_THREADS=1 uv run python benchmarks/bench_control.py`` (``--repeat N`` for more
-runs, ``--no-breakdown`` to skip the per-component table).
+runs, ``--no-breakdown`` to skip the per-component table, ``--compare`` for the compiled
+modules of ``make fast`` against the pure-Python ones, alternated in child processes).
 
 It reports
 - the controller step time (``CarryController.step``: supervisor, planner, (4), (3)),
@@ -18,18 +19,28 @@ It reports
   MPC is re-solved once every 20 ticks: its median per solve is amortised over them.
 
 The machine has 2 cores shared with whatever else runs: take the best of several runs.
+
+It prints whether the hot modules run compiled (mypyc, ``make fast``) or as Python. Compiled
+classes cannot be wrapped by a timer, so with them the controller step times and the breakdown
+are left out (``COCARRY_PURE=1`` runs the pure modules).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
+import json
+import os
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
+from cocarry._compiled import STATUS
 from cocarry.scenario import load_scenario
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 from machine_load import print_machine_load
@@ -55,7 +66,8 @@ def _run(walking: bool) -> tuple[float, float, np.ndarray]:
         times.append(time.perf_counter_ns() - start)
         return result
 
-    controller.step = timed  # type: ignore[method-assign]
+    with contextlib.suppress(AttributeError, TypeError):  # a compiled class: no step timing
+        controller.step = timed  # type: ignore[method-assign]
     start, start_cpu = time.perf_counter(), time.process_time()
     sim.run()
     wall = time.perf_counter() - start
@@ -135,6 +147,39 @@ def breakdown() -> list[tuple[str, float, float]]:
     return rows
 
 
+def compare(rounds: int) -> dict[str, float]:
+    """Best per CPU second of the compiled and the pure modules, ``rounds`` alternated runs each."""
+    if STATUS != "compiled":
+        print(f"--compare needs the compiled modules (`make fast`); now: {STATUS}")
+        return {}
+    best: dict[str, float] = {}
+    for _ in range(rounds):
+        for kind, pure in (("pure", "1"), ("compiled", "0")):
+            child = subprocess.run(
+                [sys.executable, __file__, "--repeat", "1", "--no-breakdown", "--json"],
+                env={**os.environ, "COCARRY_PURE": pure, "OMP_NUM_THREADS": "1"},
+                capture_output=True,
+                text=True,
+                check=True,
+            )
+            figures = json.loads(child.stdout.splitlines()[-1])
+            for key in ("rigid", "legs"):
+                name = f"{kind}_cpu_realtime_factor_{key}"
+                best[name] = max(
+                    best.get(name, 0.0), figures[f"two_doors_cpu_realtime_factor_{key}"]
+                )
+    for key, label in (("rigid", "without legs"), ("legs", "with legs")):
+        pure, compiled = (
+            best[f"pure_cpu_realtime_factor_{key}"],
+            best[f"compiled_cpu_realtime_factor_{key}"],
+        )
+        print(
+            f"two_doors {label:<13} per CPU second: pure {pure:6.1f} x, compiled {compiled:6.1f} x "
+            f"({compiled / pure:.2f} times; best of {rounds} alternated runs; target 100x)"
+        )
+    return best
+
+
 def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="runs per configuration (best kept)")
@@ -142,10 +187,30 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser.add_argument(
         "--no-breakdown", action="store_true", help="skip the per-component cost per tick"
     )
+    parser.add_argument(
+        "--compare",
+        action="store_true",
+        help="compiled (make fast) against pure modules, --repeat alternated runs each",
+    )
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.quick:
         args.repeat = 1
+    if args.json:  # a child of --compare: the figures as one line of JSON
+        with open(os.devnull, "w") as quiet:
+            stdout, sys.stdout = sys.stdout, quiet
+            try:
+                figures = main([a for a in (argv or sys.argv[1:]) if a != "--json"])
+            finally:
+                sys.stdout = stdout
+        print(json.dumps(figures))
+        return figures
     print_machine_load()
+    print(f"hot modules: {STATUS} (compiled: {'yes' if STATUS == 'compiled' else 'no'})")
+    if args.compare:
+        figures = compare(args.repeat)
+        print_machine_load()
+        return figures
     figures: dict[str, float] = {}
     for walking in (False, True):
         best_rtf = best_cpu = 0.0
@@ -160,14 +225,19 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
         key = "legs" if walking else "rigid"
         figures[f"two_doors_realtime_factor_{key}"] = best_rtf
         figures[f"two_doors_cpu_realtime_factor_{key}"] = best_cpu
-        figures[f"controller_step_median_us_{key}"] = float(np.median(best_steps))
-        figures[f"controller_step_p99_us_{key}"] = float(np.percentile(best_steps, 99))
+        step = "controller step not timed (compiled)"
+        if len(best_steps):
+            median, p99 = float(np.median(best_steps)), float(np.percentile(best_steps, 99))
+            figures[f"controller_step_median_us_{key}"] = median
+            figures[f"controller_step_p99_us_{key}"] = p99
+            step = f"controller step median {median:5.1f} us, p99 {p99:6.1f} us"
         print(
             f"two_doors {label:<13} {best_rtf:7.1f} x real time (target 100x), {best_cpu:6.1f} x "
-            f"per CPU second   controller step median {np.median(best_steps):5.1f} us, "
-            f"p99 {np.percentile(best_steps, 99):6.1f} us"
+            f"per CPU second   {step}"
         )
-    if not args.no_breakdown:
+    if STATUS == "compiled" and not args.no_breakdown:
+        print("no per-component breakdown with compiled modules (COCARRY_PURE=1 for it)")
+    elif not args.no_breakdown:
         print("cost per 5 ms tick with legs (median per call x calls per tick; 100x = 50 us):")
         for label, cost, calls in breakdown():
             key = "tick_us_" + label.strip().split(" (")[0].replace(" ", "_").replace(":", "")

@@ -125,21 +125,22 @@ def build(jobs: int) -> int:
     except ImportError as exc:
         _notice(f"not compiled ({exc.name} is missing); the pure-Python modules stay in use")
         return 0
-    if shutil.which(sysconfig.get_config_var("CC").split()[0] or "cc") is None:
+    compiler = (os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc").split()[0]
+    if shutil.which(compiler) is None:
         _notice("not compiled (no C compiler); the pure-Python modules stay in use")
         return 0
     from setuptools import setup
 
-    clean()
     sources = [str(PACKAGE / path) for path in HOT_MODULES]
     # No FMA contraction and no fast-math: the same IEEE operations, in the same order, as the
     # interpreter.
     os.environ["CFLAGS"] = (os.environ.get("CFLAGS", "") + " -ffp-contract=off").strip()
     with tempfile.TemporaryDirectory(prefix="cocarry-mypyc-") as tmp:
         cwd = Path.cwd()
-        os.chdir(ROOT)  # mypy reads [tool.mypy] from pyproject.toml
         try:
+            os.chdir(ROOT)  # mypy reads [tool.mypy] from pyproject.toml
             extensions = mypycify(sources, opt_level="3", target_dir=str(Path(tmp) / "c"))
+            os.chdir(tmp)  # setuptools is not to read the project's own pyproject.toml
             setup(
                 name="cocarry-compiled",
                 ext_modules=extensions,
@@ -160,6 +161,7 @@ def build(jobs: int) -> int:
         finally:
             os.chdir(cwd)
         built = sorted((Path(tmp) / "lib").rglob(f"*{_EXT}"))
+        clean()  # the old build goes only now that the new one is there
         for library in built:
             target = SRC / library.relative_to(Path(tmp) / "lib")
             shutil.copy2(library, target)

@@ -73,6 +73,15 @@ def _check() -> tuple[str, set[str]]:
     return "compiled", set()
 
 
+def handle_signals() -> None:
+    """Lets Python run its pending signal handlers (SIGINT's KeyboardInterrupt, SIGTERM's).
+
+    The interpreter runs them on entering any Python function, so in Python this is a no-op;
+    compiled (mypyc) code never does that itself, so a compiled loop calls this one, which
+    stays interpreted (this module is never compiled).
+    """
+
+
 def _install() -> None:
     global STATUS
     STATUS, bypassed = _check()

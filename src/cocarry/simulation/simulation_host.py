@@ -9,6 +9,7 @@ from typing import Any
 import pandas as pd
 from mypy_extensions import mypyc_attr
 
+from cocarry._compiled import handle_signals
 from cocarry.analysis.run_log import RunRecorder
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.run_monitor import RunMonitor
@@ -58,6 +59,8 @@ class SimulationHost(ABC):
         next_report = 0.0
         while not self.done:
             self.step()
+            # Compiled (make fast), this loop would not stop for Ctrl-C or SIGTERM by itself.
+            handle_signals()
             if progress is not None and self.time_s >= next_report:
                 progress(min(self.time_s / total, 1.0))
                 next_report += total / 50.0

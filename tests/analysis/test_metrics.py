@@ -6,7 +6,13 @@ import pytest
 
 from cocarry.analysis import RunRecorder, gap_closed, load_log, save_log, summarize
 from cocarry.analysis.log_schema import BASE_NUMERIC_NAMES, NUMERIC_NAMES, TEXT_NAMES
-from cocarry.analysis.metrics import collision_events, interaction_force, recognition_metrics
+from cocarry.analysis.metrics import (
+    chatter_metrics,
+    collision_events,
+    interaction_force,
+    recognition_after_onsets,
+    recognition_metrics,
+)
 from cocarry.errors import InvalidParameter, LogFormatError
 
 
@@ -26,6 +32,30 @@ def test_recognition_accuracy_confusion_and_latency():
     assert m["confusion_matrix"]["walk"]["stop"] == 1 and m["confusion_matrix"]["stop"]["walk"] == 2
     assert m["detection_latency_mean_s"] == pytest.approx(0.75)  # 0.5 s and 1.0 s
     assert m["intention_changes_detected"] == 2 and m["intention_changes_missed"] == 0
+
+
+def test_chatter_counts_switches_and_truth_segments():
+    truth = ["none", "stop", "stop", "walk", "walk", "walk", "walk", "stop", "stop", "stop"]
+    guess = ["none", "stop", "walk", "stop", "walk", "walk", "turn", "walk", "stop", "stop"]
+    rows = pd.DataFrame({"t": np.arange(10) * 0.5, "intention": truth, "primitive": guess})
+    m = chatter_metrics(rows)
+    assert m == {"primitive_switches": 6, "truth_segments": 3}
+    rows["primitive"] = "none"  # a planner without primitives
+    assert chatter_metrics(rows) == {"primitive_switches": None, "truth_segments": 3}
+    steady = pd.DataFrame({"t": [0.0, 0.5], "intention": ["walk"] * 2, "primitive": ["walk"] * 2})
+    assert chatter_metrics(steady) == {"primitive_switches": 0, "truth_segments": 1}
+
+
+def test_recognition_after_onsets_leaves_out_the_start_of_each_change():
+    t = np.arange(10) * 0.5
+    truth = ["stop", "stop", "walk", "walk", "walk", "walk", "stop", "stop", "stop", "stop"]
+    guess = ["stop", "stop", "stop", "walk", "walk", "walk", "walk", "walk", "stop", "stop"]
+    rows = pd.DataFrame({"t": t, "intention": truth, "primitive": guess})
+    assert recognition_after_onsets(rows, 0.0) == pytest.approx(0.7)
+    # 0.6 s: rows 2, 3 and 6, 7 left out; 6 rows left, all right
+    assert recognition_after_onsets(rows, 0.6) == pytest.approx(1.0)
+    # 0.4 s: rows 2 and 6 left out; row 7 still wrong: 7 of 8
+    assert recognition_after_onsets(rows, 0.4) == pytest.approx(7.0 / 8.0)
 
 
 def test_collision_events_count_onsets():

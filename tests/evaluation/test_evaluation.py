@@ -81,7 +81,8 @@ def test_the_outputs_are_written(reference: pd.DataFrame, tmp_path: Path) -> Non
         "episode", "split", "seed", "follower", "success", "collisions", "completion_time_s",
         "robot_force_frontal_rms_N", "passive_force_frontal_rms_N", "human_force_rms_N",
         "recognition_accuracy", "detection_latency_s", "failure", "scenario_file",
-        "partner.force_limit_n", "object.mass_kg", "room.kind",
+        "partner.force_limit_n", "object.mass_kg", "room.kind", "primitive_switches",
+        "truth_segments",
     ):  # fmt: skip
         assert column in reference.columns, column
     folder = Path(reference["scenario_file"].iloc[0]).parent.parent
@@ -95,6 +96,13 @@ def test_the_outputs_are_written(reference: pd.DataFrame, tmp_path: Path) -> Non
     passive = reference[reference["follower"] == "passive"].set_index("episode")
     assert oracle["success"].all()
     assert (oracle["robot_force_frontal_rms_N"] < 0.5 * passive["robot_force_frontal_rms_N"]).all()
+    # Chatter: the oracle reports the truth, so it switches once per change of the truth;
+    # passive reports no primitive at all.
+    assert (oracle["truth_segments"] >= 2).all()
+    assert (oracle["primitive_switches"] == oracle["truth_segments"] - 1).all()
+    assert passive["primitive_switches"].isna().all()
+    assert (passive["truth_segments"] == oracle["truth_segments"]).all()
+    assert "## Primitive chatter" in report
 
 
 def test_same_table_whatever_the_engine_and_the_workers(
@@ -140,6 +148,28 @@ def test_resume_after_an_interruption(
     again = evaluate(_config(out, population, resume=True))
     assert again.session_runs == 0
     pd.testing.assert_frame_equal(_comparable(again.frame), _comparable(reference))
+
+
+def test_a_folder_written_before_the_chatter_columns_resumes(
+    reference: pd.DataFrame, tmp_path: Path, population: Path
+) -> None:
+    """Rows without ``primitive_switches`` / ``truth_segments`` (an earlier cocarry) load,
+    nothing is re-run, and the report says the chatter is not in them."""
+    folder = Path(reference["scenario_file"].iloc[0]).parent.parent
+    out = tmp_path / "old"
+    (out / "rows").mkdir(parents=True)
+    (out / "evaluation.json").write_text(
+        (folder / "evaluation.json").read_text(encoding="utf-8"), encoding="utf-8"
+    )
+    for path in (folder / "rows").glob("*.json"):
+        row = json.loads(path.read_text(encoding="utf-8"))
+        del row["primitive_switches"], row["truth_segments"]
+        (out / "rows" / path.name).write_text(json.dumps(row), encoding="utf-8")
+    result = evaluate(_config(out, population, resume=True))
+    assert result.session_runs == 0
+    assert "primitive_switches" not in result.frame.columns
+    report = (out / "report.md").read_text(encoding="utf-8")
+    assert "earlier cocarry" in report and "| oracle |" in report
 
 
 def test_an_episode_re_run_alone_equals_its_row(reference: pd.DataFrame, tmp_path: Path) -> None:

@@ -54,3 +54,27 @@ def test_tables_show_the_worst_episode_and_the_episodes_worse_than_passive() -> 
     line = next(line for line in summary.splitlines() if line.startswith("| proactive"))
     cells = [c.strip() for c in line.strip("|").split("|")]
     assert cells[2] == "0.500" and cells[3] == "1" and cells[8] == "12.00"
+
+
+def test_chatter_table_gives_the_medians_and_says_when_the_columns_are_missing() -> None:
+    from cocarry.evaluation.evaluation_report import chatter_table
+
+    frame = _frame()
+    followers = ("passive", "proactive", "oracle")
+    old = chatter_table(frame, followers)
+    assert "primitive_switches" in old and "earlier cocarry" in old
+    frame["primitive_switches"] = [None, 9, 4, None, 3, 6]
+    frame["truth_segments"] = [5, 5, 5, 3, 3, 3]
+    table = chatter_table(frame, followers)
+    lines = {line.split("|")[1].strip(): line for line in table.splitlines()[2:]}
+    passive = [c.strip() for c in lines["passive"].strip("|").split("|")]
+    proactive = [c.strip() for c in lines["proactive"].strip("|").split("|")]
+    oracle = [c.strip() for c in lines["oracle"].strip("|").split("|")]
+    assert passive[1] == "0"
+    # switches 9 and 3 (median 6), segments 5 and 3 (median 4), ratios 1.8 and 1.0: 1.4
+    assert proactive[1:] == ["2", "6.0", "4.0", "1.40", "yes"]
+    # ratios 0.8 and 2.0: 1.4
+    assert oracle[4] == "1.40"
+    frame.loc[frame["follower"] == "proactive", "primitive_switches"] = [20, 6]
+    line = chatter_table(frame, followers).splitlines()[3]
+    assert line.startswith("| proactive") and line.rstrip("| ").endswith("no")

@@ -114,6 +114,45 @@ def recognition_metrics(rows: pd.DataFrame) -> dict[str, Any]:
     }
 
 
+def chatter_metrics(rows: pd.DataFrame) -> dict[str, int | None]:
+    """How often the robot's reported primitive changes, against how often the truth does.
+
+    ``primitive_switches``: changes of the reported primitive from one row to the next (rows
+    where it is ``none`` are left out; None when it is ``none`` throughout, a planner without
+    primitives). ``truth_segments``: runs of one ground-truth label (``none`` rows left out;
+    consecutive segments of the script with the same label are one run, as a recognizer sees
+    them; None without ground truth). No chatter: switches close to ``truth_segments - 1``.
+    """
+    guess = rows["primitive"].astype(str).to_numpy()
+    truth = rows["intention"].astype(str).to_numpy()
+    guess = guess[guess != "none"]
+    truth = truth[truth != "none"]
+    return {
+        "primitive_switches": int(np.count_nonzero(guess[1:] != guess[:-1]))
+        if len(guess)
+        else None,
+        "truth_segments": 1 + int(np.count_nonzero(truth[1:] != truth[:-1]))
+        if len(truth)
+        else None,
+    }
+
+
+def recognition_after_onsets(rows: pd.DataFrame, onset_s: float) -> float | None:
+    """Recognition accuracy leaving out the first ``onset_s`` of every ground-truth segment
+    after the first (an extra figure, never the official one: e.g. with ``onset_s`` the
+    partner's reaction delay, the part of each change a causal observer of the partner's
+    body cannot have seen yet). None when no sample is left.
+    """
+    truth = rows["intention"].astype(str).to_numpy()
+    guess = rows["primitive"].astype(str).to_numpy()
+    t = rows["t"].to_numpy()
+    keep = (truth != "none") & (guess != "none")
+    changes = np.flatnonzero(truth[1:] != truth[:-1]) + 1
+    for start in changes:
+        keep[start:][t[start:] < t[start] + onset_s - 1e-9] = False
+    return float(np.mean(truth[keep] == guess[keep])) if np.any(keep) else None
+
+
 def summarize(frame: pd.DataFrame, period_s: float) -> dict[str, Any]:
     """The summary of a run (see docs/metrics.md for every key)."""
     run = frame[frame["running"] > 0]
@@ -136,6 +175,7 @@ def summarize(frame: pd.DataFrame, period_s: float) -> dict[str, Any]:
     for name, rows in (("follower", run[role == "follower"]), ("leader", run[role == "leader"])):
         if name in phases:
             phases[name].update(recognition_metrics(rows))
+            phases[name].update(chatter_metrics(rows))
     headline = force_metrics(headline_rows, period_s)
     recognition = recognition_metrics(follower_rows)
     summary: dict[str, Any] = {
@@ -148,6 +188,8 @@ def summarize(frame: pd.DataFrame, period_s: float) -> dict[str, Any]:
         **{k: headline[k] for k in headline if k != "duration_s"},
         "recognition_accuracy": recognition["recognition_accuracy"],
         "detection_latency_mean_s": recognition["detection_latency_mean_s"],
+        "detection_latency_median_s": recognition["detection_latency_median_s"],
+        **chatter_metrics(follower_rows),
         "phases": phases,
     }
     return _finite(summary)

@@ -26,6 +26,8 @@ SUMMARY_COLUMNS = (
     "human_work_abs_J",
     "interaction_force_frontal_rms_N",
     "recognition_accuracy",
+    "primitive_switches",
+    "truth_segments",
 )
 #: Columns that depend on the machine, not on the episode (left out of determinism checks).
 TIMING_COLUMNS = ("cpu_s", "wall_s")

@@ -144,6 +144,43 @@ def metric_tables(frame: pd.DataFrame, followers: Sequence[str]) -> str:
     return "\n\n".join(parts)
 
 
+#: The chatter target of issue 10: median switches within this factor of the truth's segments.
+CHATTER_FACTOR = 1.5
+CHATTER_COLUMNS = ("primitive_switches", "truth_segments")
+
+
+def chatter_table(frame: pd.DataFrame, followers: Sequence[str]) -> str:
+    """Per follower, the median over episodes of the reported primitive's switches, of the
+    ground truth's segments, and of their ratio (a folder whose rows were written before
+    these columns existed says so instead)."""
+    missing = [c for c in CHATTER_COLUMNS if c not in frame.columns]
+    if missing:
+        return (
+            f"Not in these rows (no column {', '.join(f'`{c}`' for c in missing)}: they were "
+            "written by an earlier cocarry; re-run into a new folder to get them)."
+        )
+    lines = [
+        "| follower | episodes | switches: median | truth segments: median "
+        f"| switches / segments: median | within {CHATTER_FACTOR}x |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in followers:
+        rows = frame[frame["follower"] == name]
+        switches = pd.to_numeric(rows["primitive_switches"], errors="coerce")
+        segments = pd.to_numeric(rows["truth_segments"], errors="coerce")
+        both = switches.notna() & segments.notna() & (segments > 0)
+        if not both.any():
+            lines.append(f"| {name} | 0 | - | - | - | - |")
+            continue
+        ratio = float((switches[both] / segments[both]).median())
+        lines.append(
+            f"| {name} | {int(both.sum())} | {_fmt(float(switches[both].median()), 1)} "
+            f"| {_fmt(float(segments[both].median()), 1)} | {_fmt(ratio)} "
+            f"| {'yes' if ratio <= CHATTER_FACTOR else 'no'} |"
+        )
+    return "\n".join(lines)
+
+
 def room_table(frame: pd.DataFrame, followers: Sequence[str]) -> str:
     """Success rate and mean force per room kind."""
     kinds = sorted(frame["room.kind"].dropna().unique()) if "room.kind" in frame else []
@@ -335,6 +372,14 @@ def write_report(
         "(F_passive - F_oracle); F the robot's frontal force RMS. Worst = smallest.",
         "",
         comparison_table(comparisons, followers),
+        "",
+        "## Primitive chatter",
+        "",
+        "Per episode: `primitive_switches`, the changes of the primitive the robot reports "
+        "(follower phase), and `truth_segments`, the runs of one ground-truth label; medians "
+        f"over episodes. No chatter: switches / segments within {CHATTER_FACTOR}x.",
+        "",
+        chatter_table(frame, followers),
         "",
         "## By room",
         "",

@@ -82,7 +82,7 @@ def test_the_outputs_are_written(reference: pd.DataFrame, tmp_path: Path) -> Non
         "robot_force_frontal_rms_N", "passive_force_frontal_rms_N", "human_force_rms_N",
         "recognition_accuracy", "detection_latency_s", "failure", "scenario_file",
         "partner.force_limit_n", "object.mass_kg", "room.kind", "primitive_switches",
-        "truth_segments",
+        "truth_segments", "recognition_after_reaction",
     ):  # fmt: skip
         assert column in reference.columns, column
     folder = Path(reference["scenario_file"].iloc[0]).parent.parent
@@ -103,6 +103,8 @@ def test_the_outputs_are_written(reference: pd.DataFrame, tmp_path: Path) -> Non
     assert passive["primitive_switches"].isna().all()
     assert (passive["truth_segments"] == oracle["truth_segments"]).all()
     assert "## Primitive chatter" in report
+    assert (oracle["recognition_after_reaction"] == 1.0).all()
+    assert passive["recognition_after_reaction"].isna().all()
 
 
 def test_same_table_whatever_the_engine_and_the_workers(

@@ -11,6 +11,9 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+import pandas as pd
+
+from cocarry.analysis.metrics import recognition_after_onsets
 from cocarry.errors import CocarryError
 from cocarry.scenario.scenario import Scenario
 
@@ -77,12 +80,16 @@ def run_task(task: EpisodeTask) -> dict[str, Any]:
         "follower": task.follower,
         "backend": task.backend,
     }
+    after_reaction = None
     try:
-        summary = simulate(task.scenario, follower=task.follower, backend=task.backend).summary
+        result = simulate(task.scenario, follower=task.follower, backend=task.backend)
+        summary = result.summary
+        after_reaction = _recognition_after_reaction(result.frame, task.scenario)
     except CocarryError as exc:
         summary = {"success": False, "collisions": 0, "failure": f"error: {exc}"}
     for key in SUMMARY_COLUMNS:
         row[key] = summary.get(key)
+    row["recognition_after_reaction"] = after_reaction
     row["detection_latency_s"] = summary.get("detection_latency_mean_s")
     row["failure"] = summary.get("failure") or ("" if summary.get("success") else _why(summary))
     row["scenario_file"] = task.scenario_file
@@ -90,6 +97,14 @@ def run_task(task: EpisodeTask) -> dict[str, Any]:
     row["wall_s"] = time.perf_counter() - wall
     row.update(task.parameters)
     return row
+
+
+def _recognition_after_reaction(frame: pd.DataFrame, scenario: Scenario) -> float | None:
+    """Recognition over the follower phase leaving out the first reaction delay of the
+    partner after every change of its intention (an extra figure beside the official
+    ``recognition_accuracy``; docs/evaluation.md)."""
+    rows = frame[(frame["running"] > 0) & (frame["role"].astype(str) == "follower")]
+    return recognition_after_onsets(rows, scenario.human.reaction_delay_s)
 
 
 def _why(summary: dict[str, Any]) -> str:

@@ -23,6 +23,11 @@ METRICS = (
     ("human_force_rms_N", "partner force RMS [N]", "max"),
     ("recognition_accuracy", "recognition accuracy", "min"),
     ("detection_latency_s", "detection latency mean [s]", "max"),
+    (
+        "recognition_after_reaction",
+        "recognition leaving out the partner's reaction delay after each change (extra figure)",
+        "min",
+    ),
     ("completion_time_s", "completion time [s]", "max"),
 )
 
@@ -128,6 +133,8 @@ def metric_tables(frame: pd.DataFrame, followers: Sequence[str]) -> str:
     """Mean, median, 5th/95th percentile and worst of every metric, per follower."""
     parts = []
     for column, heading, worst in METRICS:
+        if column not in frame.columns:  # rows written by an earlier cocarry
+            continue
         lines = [
             f"**{heading}** (worst = {'largest' if worst == 'max' else 'smallest'})",
             "",

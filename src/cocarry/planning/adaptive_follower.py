@@ -47,12 +47,16 @@ class IntentionSource(Protocol):
     ) -> IntentionEstimate: ...
 
 
-def primitive_of(active: tuple[bool, bool, bool], velocity: tuple[float, float, float]) -> P:
+def primitive_of(
+    active: tuple[bool, bool, bool],
+    velocity: tuple[float, float, float],
+    turn_ratio: float = 1.2,
+) -> P:
     """The primitive a set of active components reads as.
 
     Walk + side (no primitive of the paper) reads as the larger of the two translations;
     lateral + angular as Turn when the lateral motion is what the turn makes at the partner's
-    grasp, else as Side.
+    grasp (``|v_lateral| < turn_ratio |w|``), else as Side.
     """
     f, lat, ang = active
     if f and lat:
@@ -61,7 +65,7 @@ def primitive_of(active: tuple[bool, bool, bool], velocity: tuple[float, float, 
     if f:
         return P.WALK_TURN if ang else P.WALK
     if lat and ang:
-        return P.TURN if abs(velocity[1]) < 1.2 * abs(velocity[2]) else P.SIDE
+        return P.TURN if abs(velocity[1]) < turn_ratio * abs(velocity[2]) else P.SIDE
     if lat:
         return P.SIDE
     if ang:
@@ -135,7 +139,13 @@ class AdaptiveFollower(Planner):
         #: Which components the robot believes the partner intends (on the anticipated
         #: estimate): the reported primitive.
         self.belief_gate = ComponentGate(
-            p.motion_velocity, p.rest_velocity, p.belief_evidence_s, p.rest_evidence_s, dt
+            p.belief_motion_velocity,
+            p.belief_rest_velocity,
+            p.belief_evidence_s,
+            p.belief_rest_evidence_s,
+            dt,
+            p.belief_reversal_factor,
+            p.belief_reversal_window_s,
         )
         self._rate = -math.expm1(-dt / p.trend_smoothing_s)
         self._trend = [0.0, 0.0, 0.0]
@@ -199,7 +209,7 @@ class AdaptiveFollower(Planner):
         self._last_velocity = seen
         self.anticipated = (anticipated[0], anticipated[1], anticipated[2])
         believed = self.belief_gate.step(self.anticipated)
-        self.primitive = primitive_of(believed, self.anticipated)
+        self.primitive = primitive_of(believed, self.anticipated, self.params.belief_turn_ratio)
         f_on, lat_on, ang_on = self.motion_gate.step(velocity)
         if f_on and lat_on:
             # Walk + side: keep the smaller translation only when it is a real part of it.

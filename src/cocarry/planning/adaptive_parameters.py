@@ -106,8 +106,53 @@ class AdaptiveFollowerParameters(Parameters):
         ge=0.0,
         le=2.0,
     )
+    belief_motion_velocity: tuple[float, float, float] = param(
+        (0.06, 0.06, 0.05),
+        "m/s, m/s, rad/s",
+        "estimate that starts a component of the believed primitive",
+        gt=0.0,
+        length=3,
+    )
+    belief_rest_velocity: tuple[float, float, float] = param(
+        (0.035, 0.035, 0.03),
+        "m/s, m/s, rad/s",
+        "estimate that ends a component of the believed primitive",
+        gt=0.0,
+        length=3,
+    )
+    belief_rest_evidence_s: float = param(
+        0.05,
+        "s",
+        "time below the belief's rest threshold that ends a component of the believed primitive",
+        ge=0.0,
+        le=2.0,
+    )
+    belief_reversal_factor: float = param(
+        5.0,
+        "-",
+        "a believed component that has just ended needs this many times belief_evidence_s to "
+        "start again in the other direction (an overshoot pulled back is no new motion); "
+        "1: no difference",
+        ge=1.0,
+        le=100.0,
+    )
+    belief_reversal_window_s: float = param(
+        1.5,
+        "s",
+        "how long after a believed component ends belief_reversal_factor applies",
+        ge=0.0,
+        le=10.0,
+    )
+    belief_turn_ratio: float = param(
+        2.0,
+        "m",
+        "lateral and angular believed together read as Turn when |v_lateral| < this x |w| "
+        "(the lateral motion the turn makes), else as Side",
+        gt=0.0,
+        le=20.0,
+    )
     anticipation_s: float = param(
-        0.3,
+        0.4,
         "s",
         "the believed primitive reads the estimate extrapolated this far by its trend",
         ge=0.0,
@@ -160,4 +205,11 @@ class AdaptiveFollowerParameters(Parameters):
                     f"rest_velocity[{i}]",
                     self.rest_velocity[i],
                     f"< motion_velocity[{i}] = {self.motion_velocity[i]} ({axis} hysteresis)",
+                )
+            if self.belief_rest_velocity[i] >= self.belief_motion_velocity[i]:
+                raise InvalidParameter(
+                    f"belief_rest_velocity[{i}]",
+                    self.belief_rest_velocity[i],
+                    f"< belief_motion_velocity[{i}] = {self.belief_motion_velocity[i]} "
+                    f"({axis} hysteresis)",
                 )

@@ -105,6 +105,37 @@ def test_primitive_of_the_active_components(active, velocity, expected):
     assert primitive_of(active, velocity) == expected
 
 
+def test_turn_or_side_by_the_turn_ratio():
+    # 0.2 m/s lateral with 0.15 rad/s: a side step below a ratio of 1.2 m, a turn at 2 m.
+    assert primitive_of((False, True, True), (0.0, 0.2, 0.15), 1.2) == Primitive.SIDE
+    assert primitive_of((False, True, True), (0.0, 0.2, 0.15), 2.0) == Primitive.TURN
+
+
+def test_the_belief_hysteresis_is_validated():
+    with pytest.raises(InvalidParameter, match="belief_rest_velocity"):
+        AdaptiveFollowerParameters(belief_rest_velocity=(0.07, 0.035, 0.03))
+    with pytest.raises(InvalidParameter, match="belief_reversal_factor"):
+        AdaptiveFollowerParameters(belief_reversal_factor=0.5)
+
+
+def test_the_belief_parameters_do_not_move_the_robot():
+    """The reported primitive is a reading only: other belief parameters, same V."""
+    base = AdaptiveFollowerParameters()
+    other = dataclasses.replace(
+        base,
+        belief_motion_velocity=(0.05, 0.05, 0.08),
+        belief_rest_velocity=(0.03, 0.03, 0.05),
+        belief_rest_evidence_s=0.1,
+        belief_reversal_factor=1.0,
+        belief_turn_ratio=1.2,
+        anticipation_s=0.3,
+    )
+    a = _led(AdaptiveFollower(TemplateParameters(), base, 0.005, 1.2), 0.3)
+    b = _led(AdaptiveFollower(TemplateParameters(), other, 0.005, 1.2), 0.3)
+    np.testing.assert_array_equal(a, b)
+    assert a[0] > 0.25
+
+
 def _led(follower, intended, ticks=800):
     """A partner of the nominal impedance (spring on the pose seen a delay ago) intending
     ``intended`` [m/s] frontal, and an object that moves exactly as Xd (an ideal robot);

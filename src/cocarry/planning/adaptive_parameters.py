@@ -146,8 +146,8 @@ class AdaptiveFollowerParameters(Parameters):
     belief_turn_ratio: float = param(
         2.0,
         "m",
-        "lateral and angular believed together read as Turn when |v_lateral| < this x |w| "
-        "(the lateral motion the turn makes), else as Side",
+        "lateral and angular believed together read as Turn when the lateral speed is below "
+        "this times the yaw rate (the lateral motion the turn makes), else as Side",
         gt=0.0,
         le=20.0,
     )

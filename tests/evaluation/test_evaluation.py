@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -125,15 +126,20 @@ def test_resume_after_an_interruption(
         "--episodes", str(EPISODES), "--seed", "3", "--followers", ",".join(FOLLOWERS),
         "--out", str(out), "-q",
     ]  # fmt: skip
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     rows = out / "rows"
-    deadline = time.monotonic() + 60.0
-    while time.monotonic() < deadline and len(list(rows.glob("*.json"))) < 2:
-        if process.poll() is not None:
+    for _attempt in range(3):
+        process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        deadline = time.monotonic() + 60.0
+        while time.monotonic() < deadline and len(list(rows.glob("*.json"))) < 2:
+            if process.poll() is not None:
+                break
+            time.sleep(0.05)
+        process.send_signal(signal.SIGINT)
+        _, stderr = process.communicate(timeout=60)
+        if process.returncode != 0:
             break
-        time.sleep(0.05)
-    process.send_signal(signal.SIGINT)
-    _, stderr = process.communicate(timeout=60)
+        # On a starved machine the whole evaluation may end before the signal: again.
+        shutil.rmtree(out)
     assert process.returncode == 130, stderr.decode()
     before = len(list(rows.glob("*.json")))
     assert 2 <= before < EPISODES * len(FOLLOWERS)

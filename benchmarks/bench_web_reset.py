@@ -8,10 +8,16 @@ starts (built in a worker thread). Prints the largest tick lateness and the tick
 more than one period late in the second after the Reset, and the same in the second before
 it (the machine's own noise).
 
-``--inline-close`` closes the old log and builds the new run on the event loop (the
+``--writer process`` (the default, what ``cocarry serve`` does) writes the logs in a child
+process (``LogWriterProcess``, started before the fill); ``--writer thread`` writes them in a
+thread of this process (``ParquetSessionLog``, joined in a child at close: the behaviour
+before session 5 of issue 12). ``--steady S`` runs the loop S seconds before the Reset and
+also prints the lateness over that window (the steady state, the log being written: one part
+a second). ``--inline-close`` closes the old log and builds the new run on the event loop (the
 behaviour before issue 12), to compare.
 
-Usage: uv run python benchmarks/bench_web_reset.py [--minutes 5] [--inline-close]
+Usage: uv run python benchmarks/bench_web_reset.py [--minutes 5] [--writer process|thread]
+       [--steady 1] [--inline-close]
 """
 
 from __future__ import annotations
@@ -25,15 +31,24 @@ from pathlib import Path
 
 from cocarry.web import DyadSession, LiveRun, WebParameters
 from cocarry.web.client_message import CommandMessage
+from cocarry.web.log_writer_process import LogWriterProcess
 from cocarry.web.parquet_session_log import ParquetSessionLog
+from cocarry.web.process_session_log import ProcessSessionLog
 from cocarry.web.realtime_loop import RealtimeLoop
 
 
-async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
-    logs: list[ParquetSessionLog] = []
+async def _bench(
+    minutes: float, inline: bool, root: Path, writer: LogWriterProcess | None, steady_s: float
+) -> dict[str, float]:
+    logs: list[ParquetSessionLog | ProcessSessionLog] = []
 
-    def factory(scenario: str, mode: str) -> ParquetSessionLog:
-        logs.append(ParquetSessionLog.create(root, scenario, mode, join_in_subprocess=not inline))
+    def factory(scenario: str, mode: str) -> ParquetSessionLog | ProcessSessionLog:
+        if writer is not None:
+            logs.append(ProcessSessionLog.create(writer, root, scenario, mode))
+        else:
+            logs.append(
+                ParquetSessionLog.create(root, scenario, mode, join_in_subprocess=not inline)
+            )
         return logs[-1]
 
     if not inline:
@@ -61,7 +76,8 @@ async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
 
     loop.statistics.record = keep  # type: ignore[method-assign]
     task = asyncio.create_task(loop.run_forever())
-    await asyncio.sleep(1.0)
+    started = time.perf_counter()
+    await asyncio.sleep(steady_s)
     reset_at = time.perf_counter()
     old = logs[-1]
     reset = CommandMessage("reset", None)
@@ -78,8 +94,13 @@ async def _bench(minutes: float, inline: bool, root: Path) -> dict[str, float]:
     done_at = reset_at + returned
     around = [late for at, late in lateness if reset_at <= at <= done_at + 1.0]
     before = [late for at, late in lateness if -0.9 <= at - reset_at < 0.0]
+    steady = [late for at, late in lateness if started + 0.1 <= at < reset_at]
     period = run.session.period_s
     return {
+        "steady_s": reset_at - started - 0.1,
+        "steady_lateness_max_s": max(steady, default=0.0),
+        "steady_late_ticks": float(sum(late > period for late in steady)),
+        "steady_ticks": float(len(steady)),
         "rows": float(ticks),
         "fill_cpu_s": fill_cpu,
         "reset_returned_s": returned,
@@ -98,17 +119,30 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--inline-close", action="store_true")
+    parser.add_argument("--writer", choices=("process", "thread"), default="process")
+    parser.add_argument("--steady", type=float, default=1.0, help="seconds before the Reset")
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as folder:
-        result = asyncio.run(_bench(args.minutes, args.inline_close, Path(folder)))
+    use_process = args.writer == "process" and not args.inline_close
+    writer = LogWriterProcess() if use_process else None
+    try:
+        if writer is not None:
+            writer.sync()  # started (its imports done), as at `cocarry serve`'s start
+        with tempfile.TemporaryDirectory() as folder:
+            result = asyncio.run(
+                _bench(args.minutes, args.inline_close, Path(folder), writer, args.steady)
+            )
+    finally:
+        if writer is not None:
+            writer.stop()
     how = (
         "on the event loop (before)"
         if args.inline_close
         else "in a background thread, the new run built in a worker thread"
     )
+    where = "a child process" if use_process else "a thread of the server's process"
     print(
         f"bench_web_reset: Reset after {args.minutes:g} min ({result['rows']:.0f} rows), "
-        f"old log closed {how}"
+        f"old log closed {how}; logs written by {where}"
     )
     print(f"  the Reset command returned after {1e3 * result['reset_returned_s']:.1f} ms")
     print(
@@ -121,6 +155,11 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
         f"  the 0.9 s before it (no Reset): largest lateness "
         f"{1e3 * result['before_lateness_max_s']:.1f} ms, {result['before_late_ticks']:.0f} of "
         f"{result['before_ticks']:.0f} ticks late (the machine's own noise)"
+    )
+    print(
+        f"  the {result['steady_s']:.1f} s before it (steady state): largest lateness "
+        f"{1e3 * result['steady_lateness_max_s']:.1f} ms, {result['steady_late_ticks']:.0f} of "
+        f"{result['steady_ticks']:.0f} ticks late"
     )
     print(f"  old log joined into log.parquet: {bool(result['old_log_joined'])}")
     return result

@@ -211,6 +211,8 @@ class LiveRun:
             input_connected=self._input_connected,
             input_loss_reason="" if self._input_connected else self._loss_reason,
             pressed=sorted(str(b) for b in self.last_state.pressed),
+            # Why the run is not logged (a write failed), shown on the pages; "" if it is.
+            log_error=getattr(self.log, "error", None) or "",
         )
         return out
 

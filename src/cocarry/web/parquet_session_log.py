@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from cocarry.analysis.log_parts import LOG_NAME, PARTS, join_parts, rows_to_frame, write_part
+from cocarry.web.log_writer_process import EVENTS
 from cocarry.web.session_log import SessionLog
 
 #: How much lower than the server the child joining a closed log runs (POSIX niceness).
@@ -23,8 +24,6 @@ _JOIN_NICENESS = 10
 logger = logging.getLogger(__name__)
 
 __all__ = ["LOG_NAME", "PARTS", "ParquetSessionLog", "join_parts", "recover_logs"]
-
-EVENTS = "events.jsonl"
 
 
 class ParquetSessionLog(SessionLog):
@@ -44,8 +43,15 @@ class ParquetSessionLog(SessionLog):
         chunk_rows: Rows per part (200: one second at 200 Hz).
         join_in_subprocess: Join the parts in a child process at close: the join of a long
             run is seconds of pandas work that would otherwise take the live loop's
-            interpreter lock (the live server sets it). The child runs at a lower CPU
-            priority (niceness +10), so it does not take a core from the live loop either.
+            interpreter lock. The child runs at a lower CPU priority (niceness +10), so it
+            does not take a core from the live loop either.
+        resume: Go on with a log whose parts and events are already in ``folder`` (written
+            by the log writer process before it died): the next part is numbered after
+            the last one on disk.
+
+    The live server logs through :class:`~cocarry.web.process_session_log.ProcessSessionLog`
+    (the same files, written by a child process); this in-process writer is what it falls
+    back to when that child dies, and what tests and scripts can use alone.
     """
 
     def __init__(
@@ -54,6 +60,7 @@ class ParquetSessionLog(SessionLog):
         metadata: Mapping[str, Any],
         chunk_rows: int = 200,
         join_in_subprocess: bool = False,
+        resume: bool = False,
     ) -> None:
         self.join_in_subprocess = join_in_subprocess
         self.folder = Path(folder)
@@ -62,9 +69,10 @@ class ParquetSessionLog(SessionLog):
         (self.folder / "metadata.json").write_text(json.dumps(self.metadata))
         self.chunk_rows = chunk_rows
         self._rows: list[Mapping[str, float | str]] = []
-        self._parts = 0
+        self._parts = next_part_index(self.folder) if resume else 0
         self._closed = False
-        self._events_written = 0
+        events = self.folder / EVENTS
+        self._events_written = int(resume and events.exists() and events.stat().st_size > 0)
         self._events = (self.folder / EVENTS).open("a", encoding="utf-8")
         # Rows (a list: one part), event lines (a str) or None (the end), in order.
         self._queue: queue.Queue[list[Mapping[str, float | str]] | str | None] = queue.Queue()
@@ -81,16 +89,11 @@ class ParquetSessionLog(SessionLog):
         join_in_subprocess: bool = False,
     ) -> ParquetSessionLog:
         """A new run folder ``root/live-<date>-<scenario>-<mode>``."""
-        stamp = time.strftime("%Y%m%d-%H%M%S")
-        folder = Path(root) / f"live-{stamp}-{scenario}-{mode}"
-        n = 1
-        while folder.exists():
-            n += 1
-            folder = Path(root) / f"live-{stamp}-{scenario}-{mode}-{n}"
-        metadata = {"scenario": scenario, "seed": seed, "follower": "proactive", "backend": "live"}
-        metadata["mode"] = mode
+        folder = new_run_folder(root, scenario, mode)
         logger.info("logging the live run to %s", folder)
-        return cls(folder, metadata, join_in_subprocess=join_in_subprocess)
+        return cls(
+            folder, live_metadata(scenario, mode, seed), join_in_subprocess=join_in_subprocess
+        )
 
     def append(self, row: Mapping[str, float | str]) -> None:
         if self._closed or not row:
@@ -156,6 +159,34 @@ class ParquetSessionLog(SessionLog):
                 self._parts += 1
             finally:
                 self._queue.task_done()
+
+
+def new_run_folder(root: Path, scenario: str, mode: str) -> Path:
+    """A folder name ``root/live-<date>-<scenario>-<mode>[-n]`` not taken yet (not made)."""
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    folder = Path(root) / f"live-{stamp}-{scenario}-{mode}"
+    n = 1
+    while folder.exists():
+        n += 1
+        folder = Path(root) / f"live-{stamp}-{scenario}-{mode}-{n}"
+    return folder
+
+
+def live_metadata(scenario: str, mode: str, seed: int) -> dict[str, Any]:
+    """A live run's metadata (``metadata.json`` and the Parquet metadata)."""
+    return {
+        "scenario": scenario,
+        "seed": seed,
+        "follower": "proactive",
+        "backend": "live",
+        "mode": mode,
+    }
+
+
+def next_part_index(folder: Path) -> int:
+    """The index after the last part in ``folder/parts`` (0: none)."""
+    indices = [int(p.stem.split("-")[1]) for p in (Path(folder) / PARTS).glob("part-*.parquet")]
+    return max(indices, default=-1) + 1
 
 
 def _join_at_low_priority(folder: Path) -> None:

@@ -6,6 +6,7 @@ import argparse
 import asyncio
 import contextlib
 import logging
+import os
 import signal
 import sys
 from collections.abc import Callable
@@ -15,9 +16,12 @@ from cocarry.errors import CocarryError
 from cocarry.web.dyad_session import DyadSession
 from cocarry.web.live_run import LiveRun
 from cocarry.web.live_session import LiveSession
-from cocarry.web.parquet_session_log import ParquetSessionLog, recover_logs
+from cocarry.web.log_writer_process import LogWriterProcess
+from cocarry.web.parquet_session_log import recover_logs
+from cocarry.web.process_session_log import ProcessSessionLog
 from cocarry.web.session_log import SessionLog
 from cocarry.web.session_token import SessionToken
+from cocarry.web.unlogged_run import UnloggedRun
 from cocarry.web.web_parameters import WebParameters
 from cocarry.web.web_server import WebServer
 
@@ -61,8 +65,19 @@ def serve_command(args: argparse.Namespace) -> int:
         input_timeout_s=args.input_timeout,
     )
     seed = args.seed
-    log_factory = None if args.no_log else _log_factory(args.runs, seed)
-    asyncio.run(serve(parameters, lambda: DyadSession(seed), log_factory))
+    writer = None
+    log_factory = None
+    if not args.no_log:
+        check_log_root(args.runs)
+        recover_logs(args.runs)
+        # Started once, here: a process start holds the interpreter lock for 10-50 ms.
+        writer = LogWriterProcess()
+        log_factory = _log_factory(args.runs, seed, writer)
+    try:
+        asyncio.run(serve(parameters, lambda: DyadSession(seed), log_factory))
+    finally:
+        if writer is not None:
+            writer.stop()
     return 0
 
 
@@ -103,8 +118,37 @@ async def serve(
         logger.info("server stopped; logs closed")
 
 
-def _log_factory(root: Path, seed: int) -> Callable[[str, str], SessionLog]:
-    recover_logs(root)
-    return lambda scenario, mode: ParquetSessionLog.create(
-        root, scenario, mode, seed, join_in_subprocess=True
-    )
+def check_log_root(root: Path) -> None:
+    """Make ``root`` and check a file can be written there.
+
+    Raises:
+        CocarryError: It cannot (one line naming the folder and the cause).
+    """
+    root = Path(root)
+    probe = root / f".cocarry-write-test-{os.getpid()}"
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        raise CocarryError(
+            f"cannot log the live runs to {root}: {exc.strerror or exc} "
+            "(--runs another folder, or --no-log)"
+        ) from None
+
+
+def _log_factory(
+    root: Path, seed: int, writer: LogWriterProcess
+) -> Callable[[str, str], SessionLog]:
+    def make(scenario: str, mode: str) -> SessionLog:
+        try:
+            return ProcessSessionLog.create(writer, root, scenario, mode, seed)
+        except OSError as exc:  # e.g. the folder became unwritable: the run goes on unlogged
+            logger.error(
+                "cannot make a live run log under %s (%s): the run goes on, not logged",
+                root,
+                exc.strerror or exc,
+            )
+            return UnloggedRun(f"cannot make a log under {root}: {exc.strerror or exc}")
+
+    return make

@@ -16,6 +16,11 @@ also prints the lateness over that window (the steady state, the log being writt
 a second). ``--inline-close`` closes the old log and builds the new run on the event loop (the
 behaviour before issue 12), to compare.
 
+``--priority nice0|fifo20`` (root) sets every thread of this process, after the fill, to
+niceness 0 or to SCHED_FIFO priority 20 (as ``chrt -a -f 20`` would: threads made later
+inherit it; the log writer process drops it), so that the fill itself can run under
+``nice -n 10`` on a shared machine while the measured seconds run as a server would.
+
 Usage: uv run python benchmarks/bench_web_reset.py [--minutes 5] [--writer process|thread]
        [--steady 1] [--inline-close]
 """
@@ -24,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import os
 import sys
 import tempfile
 import time
@@ -38,7 +44,12 @@ from cocarry.web.realtime_loop import RealtimeLoop
 
 
 async def _bench(
-    minutes: float, inline: bool, root: Path, writer: LogWriterProcess | None, steady_s: float
+    minutes: float,
+    inline: bool,
+    root: Path,
+    writer: LogWriterProcess | None,
+    steady_s: float,
+    priority: str,
 ) -> dict[str, float]:
     logs: list[ParquetSessionLog | ProcessSessionLog] = []
 
@@ -66,6 +77,7 @@ async def _bench(
     # A real 5-minute run wrote its parts as they came (one a second); the fill above queued
     # them all at once, so they are written before the clock starts.
     logs[-1].drain()
+    _set_priority(priority)
     lateness: list[tuple[float, float]] = []
     loop = RealtimeLoop(run, 30.0, lambda frame: None)
     record = loop.statistics.record
@@ -115,11 +127,24 @@ async def _bench(
     }
 
 
+def _set_priority(priority: str) -> None:
+    """Every thread of this process to niceness 0 or SCHED_FIFO 20 ("inherit": unchanged)."""
+    if priority == "inherit":
+        return
+    for task in os.listdir("/proc/self/task"):
+        tid = int(task)
+        if priority == "fifo20":
+            os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(20))
+        else:
+            os.setpriority(os.PRIO_PROCESS, tid, 0)
+
+
 def main(argv: list[str] | None = None) -> dict[str, float]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--inline-close", action="store_true")
     parser.add_argument("--writer", choices=("process", "thread"), default="process")
+    parser.add_argument("--priority", choices=("inherit", "nice0", "fifo20"), default="inherit")
     parser.add_argument("--steady", type=float, default=1.0, help="seconds before the Reset")
     args = parser.parse_args(argv)
     use_process = args.writer == "process" and not args.inline_close
@@ -129,7 +154,14 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
             writer.sync()  # started (its imports done), as at `cocarry serve`'s start
         with tempfile.TemporaryDirectory() as folder:
             result = asyncio.run(
-                _bench(args.minutes, args.inline_close, Path(folder), writer, args.steady)
+                _bench(
+                    args.minutes,
+                    args.inline_close,
+                    Path(folder),
+                    writer,
+                    args.steady,
+                    args.priority,
+                )
             )
     finally:
         if writer is not None:
@@ -143,6 +175,9 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     print(
         f"bench_web_reset: Reset after {args.minutes:g} min ({result['rows']:.0f} rows), "
         f"old log closed {how}; logs written by {where}"
+    )
+    print(
+        f"  priority of the measured time: {args.priority}; fill CPU {result['fill_cpu_s']:.1f} s"
     )
     print(f"  the Reset command returned after {1e3 * result['reset_returned_s']:.1f} ms")
     print(

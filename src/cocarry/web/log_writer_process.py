@@ -49,7 +49,7 @@ from cocarry.analysis.log_parts import PARTS, join_parts, rows_to_frame, write_p
 
 logger = logging.getLogger(__name__)
 
-#: How much lower than the server the log writer runs (POSIX niceness).
+#: The log writer's niceness (at least: the server's own if higher).
 WRITER_NICENESS = 10
 
 EVENTS = "events.jsonl"
@@ -65,7 +65,7 @@ class LogWriterProcess:
     row (~10 us), per chunk a ``queue.put``.
 
     Args:
-        niceness: Added to the child's niceness (it also drops any real-time scheduling it
+        niceness: The child's niceness, at least (it also drops any real-time scheduling it
             inherited, e.g. from ``chrt -f``: POSIX only).
     """
 
@@ -133,12 +133,14 @@ class LogWriterProcess:
         self._outbox.put(("stop",))
         self._outbox.put(None)
         self._sender.join(timeout_s)
+        # The receiver sees the child's end of file and reaps it (one thread waits on it at
+        # a time: two would race for its exit status).
+        self._receiver.join(timeout_s)
         self._process.join(timeout_s)
         if self._process.is_alive():
             logger.error("the log writer did not stop within %.0f s: killed", timeout_s)
             self._process.kill()
             self._process.join()
-        self._receiver.join(timeout_s)
         self._commands.close()
         self._replies.close()
 
@@ -282,6 +284,9 @@ def run_log_writer(commands: Connection, replies: Connection, niceness: int) -> 
                 replies.send(("closed", folder, False))
     for log in logs.values():
         log.events.close()
+    # Everything is on disk: the interpreter's teardown (freeing pandas' modules) is skipped,
+    # a second of CPU at this priority on a loaded machine.
+    os._exit(0)
 
 
 def _report_failure(
@@ -302,8 +307,11 @@ def _lower_priority(niceness: int) -> None:
         # A real-time policy inherited from the server (chrt -f) dropped.
         with contextlib.suppress(OSError):
             os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
-    if hasattr(os, "nice"):
-        os.nice(niceness)
+    if hasattr(os, "getpriority"):
+        # At least ``niceness`` (a server already started with `nice -n 10` is not lowered
+        # further: at 19 the child's share of a loaded machine is too small to keep up).
+        current = os.getpriority(os.PRIO_PROCESS, 0)
+        os.setpriority(os.PRIO_PROCESS, 0, max(current, niceness))
 
 
 __all__ = ["EVENTS", "PARTS", "WRITER_NICENESS", "LogWriterProcess", "run_log_writer"]

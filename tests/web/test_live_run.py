@@ -11,6 +11,7 @@ from cocarry.web import (
     NullSessionLog,
     WebParameters,
 )
+from cocarry.web.unlogged_run import UnloggedRun
 
 
 class FakeClock:
@@ -160,3 +161,15 @@ def test_reset_mode_and_scenario_reload_with_a_new_log(run, session, logs, clock
     with pytest.raises(InvalidMessage, match="unknown scenario"):
         run.on_command(CommandMessage("set_scenario", "moon"))
     assert run.scenario == "two_doors"
+
+
+def test_a_run_that_cannot_be_logged_says_why_on_the_pages(session, clock):
+    run = LiveRun(session, WebParameters(), lambda s, m: UnloggedRun("disk full"), clock)
+    run.on_command(CommandMessage("start", None))
+    tick(run, clock, 5)
+    assert session.steps == 5  # the run goes on
+    assert run.frame()["log_error"] == "disk full"
+
+
+def test_a_logged_run_has_no_log_error(run):
+    assert run.frame()["log_error"] == ""

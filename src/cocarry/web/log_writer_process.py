@@ -226,11 +226,14 @@ class _ChildLog:
         self.parts = 0
         self.events_written = 0
         self.failed: str | None = None
+        #: Simulation time of the last row received [s] (the time of a ``log_failed`` event).
+        self.time_s = 0.0
         self.events = (folder / EVENTS).open("a", encoding="utf-8")
 
     def rows(self, blobs: list[bytes]) -> None:
-        if self.failed is None:
+        if self.failed is None and blobs:
             rows = [pickle.loads(blob) for blob in blobs]
+            self.time_s = float(rows[-1].get("t", self.time_s))
             write_part(self.folder, self.parts, rows_to_frame(rows), self.metadata)
             self.parts += 1
 
@@ -297,7 +300,7 @@ def _report_failure(
     if log is None or log.failed is not None:
         return
     log.failed = reason
-    record = {"t": None, "event": "log_failed", "detail": reason, "wall_time": time.time()}
+    record = {"t": log.time_s, "event": "log_failed", "detail": reason, "wall_time": time.time()}
     with contextlib.suppress(Exception):  # the events file may be what cannot be written
         log.event(json.dumps(record) + "\n")
 

@@ -318,6 +318,7 @@ function updateText() {
   $("collisions").textContent = String(f.collisions);
   $("goal-state").textContent = f.in_goal ? "table in the goal" : "not yet";
   $("safety").textContent = SAFETY_MODES[String(f.safety_mode)] || "off";
+  $("log-state").textContent = f.log_error ? `NOT LOGGED: ${f.log_error}` : "no error";
   $("human-intent").textContent = f.human_intent;
   const loop = f.loop || {};
   if (loop.budget_mean !== undefined) {

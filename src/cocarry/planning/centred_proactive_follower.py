@@ -29,6 +29,7 @@ import math
 import numpy as np
 
 from cocarry.angles import wrap_angle
+from cocarry.planning.adaptive_parameters import IntentionEstimatorParameters
 from cocarry.planning.planner import PlannerObservation, PlannerOutput
 from cocarry.planning.planner_parameters import FollowerParameters, TemplateParameters
 from cocarry.planning.primitive import Primitive
@@ -49,6 +50,9 @@ class CentredProactiveFollower(ProactiveFollower):
         follower: Thresholds of III.C.
         centre: The estimator's parameters.
         period_s: Control period [s].
+        lever_m: Distance from X to the partner's grasp [m] (bounds the centre; the lever
+            of the intention filter); None: ``centre.max_offset_m`` and a 1.2 m lever.
+        intention: The partner model of the centre's intention filter (None: defaults).
         name: The name it reports (``proactive`` when the paper's follower was asked for
             with ``planner.rotation_centre.mode = "estimated"``).
     """
@@ -62,11 +66,13 @@ class CentredProactiveFollower(ProactiveFollower):
         centre: RotationCentreParameters,
         period_s: float,
         name: str = "centred",
+        lever_m: float | None = None,
+        intention: IntentionEstimatorParameters | None = None,
     ) -> None:
         super().__init__(template, follower, period_s)
         self.name = name
         self.centre_params = centre
-        self.centre = RotationCentreEstimator(centre, period_s)
+        self.centre = RotationCentreEstimator(centre, period_s, lever_m, intention)
         self.heading_lag_rad = 0.0
         self.lateral_lag_m = 0.0
         self.frontal_lag_m = 0.0
@@ -76,7 +82,11 @@ class CentredProactiveFollower(ProactiveFollower):
         c, s = math.cos(yaw), math.sin(yaw)
         w = float(observation.velocity[3])
         fx, fy = float(observation.force[0]), float(observation.force[1])
-        d = self.centre.update(-s * fx + c * fy, w)
+        vx, vy = float(observation.velocity[0]), float(observation.velocity[1])
+        d = self.centre.update(
+            (c * vx + s * vy, -s * vx + c * vy, w),
+            (c * fx + s * fy, -s * fx + c * fy, float(observation.force[3])),
+        )
         desired = self.trajectory.sample.position
         p = self.centre_params
         # What the partner has turned and shifted that the plan has not.

@@ -80,13 +80,26 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     if kind == "proactive":
         if p.rotation_centre.mode == "estimated":
             return CentredProactiveFollower(
-                p.template, p.proactive, p.rotation_centre, period, name="proactive"
+                p.template,
+                p.proactive,
+                p.rotation_centre,
+                period,
+                name="proactive",
+                lever_m=scenario.table.length_m,
+                intention=p.adaptive.estimator,
             )
         return ProactiveFollower(p.template, p.proactive, period)
     if kind == "centred":
         # The proactive follower turning about the estimated centre, whatever the mode says.
         centre = dataclasses.replace(p.rotation_centre, mode="estimated")
-        return CentredProactiveFollower(p.template, p.proactive, centre, period)
+        return CentredProactiveFollower(
+            p.template,
+            p.proactive,
+            centre,
+            period,
+            lever_m=scenario.table.length_m,
+            intention=p.adaptive.estimator,
+        )
     if kind == "passive":
         return PassiveFollower()
     if kind in ("adaptive", "learned"):

@@ -13,9 +13,12 @@ runs, and the centre estimated at the end of the first turn.
 
 With ``--split``: the population's episodes of that split (seed 0, the first ``--episodes``)
 that hold a turn on the spot or a curve, each run with the paper's follower (``proactive``,
-the fixed centre) and the centred one (``centred``); the RMS of the robot's frontal and
-lateral force over the turning segments (each until 1 s after its end), per episode, then
-averaged over the episodes.
+the fixed centre) and the others of ``--followers`` (default ``centred`` and ``adaptive``),
+with the simulator seeds ``--sim-seeds``; the RMS of the robot's frontal and lateral force
+over the turning segments (each until 1 s after its end), per episode, then averaged over
+the episodes and seeds. ``--method`` sets ``planner.rotation_centre.method`` (the centred
+follower's estimator). Own pivots: ``--followers`` adds columns (``adaptive``: the adaptive
+follower, which plays the intended lateral and angular velocity together).
 """
 
 from __future__ import annotations
@@ -55,12 +58,19 @@ def turning_scenario(offset_m: float, frontal: float, rate: float = 0.3):
     )
 
 
-def run(scenario, mode: str, seed: int = 0) -> dict[str, float]:
-    rc = dataclasses.replace(scenario.planner.rotation_centre, mode=mode)
-    scenario = dataclasses.replace(
+def with_centre(scenario, **centre):
+    """The scenario with ``planner.rotation_centre`` fields replaced."""
+    rc = dataclasses.replace(scenario.planner.rotation_centre, **centre)
+    return dataclasses.replace(
         scenario, planner=dataclasses.replace(scenario.planner, rotation_centre=rc)
     )
-    sim = DyadSimulator(scenario, seed=seed)
+
+
+def run(
+    scenario, mode: str, seed: int = 0, follower: str | None = None, method: str | None = None
+) -> dict[str, float]:
+    centre = {"mode": mode} if method is None else {"mode": mode, "method": method}
+    sim = DyadSimulator(with_centre(scenario, **centre), seed=seed, follower=follower)
     sim.run()
     f = sim.frame()
     on = f["running"].to_numpy() > 0
@@ -88,9 +98,12 @@ def _rms(x: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.square(x))))
 
 
-def turning_forces(episode, follower: str) -> dict[str, float]:
+def turning_forces(
+    episode, follower: str, seed: int | None = None, method: str | None = None
+) -> dict[str, float]:
     """Frontal and lateral RMS of the robot's force over the episode's turning segments."""
-    result = simulate(episode.scenario, follower=follower)
+    scenario = episode.scenario if method is None else with_centre(episode.scenario, method=method)
+    result = simulate(scenario, seed=seed, follower=follower)
     f = result.frame
     t = f["t"].to_numpy()
     on = np.zeros(len(t), dtype=bool)
@@ -106,37 +119,58 @@ def turning_forces(episode, follower: str) -> dict[str, float]:
     }
 
 
-def population_main(split: str, count: int) -> dict:
+def population_main(
+    split: str,
+    count: int,
+    followers: list[str],
+    seeds: list[int | None],
+    method: str | None = None,
+) -> dict:
     episodes = [
         e
         for e in draw_episodes(load_population(None), split, count, seed=0)
         if any(label.kind in TURNING_KINDS for label in e.labels)
     ]
+    names = ["proactive", *[f for f in followers if f != "proactive"]]
     print(f"{split} split, first {count} episodes: {len(episodes)} with a turn or a curve")
-    print(" episode              | fixed: frontal lateral ok | centred: frontal lateral ok")
+    print(" episode              seed | " + " | ".join(f"{n}: frontal lateral ok" for n in names))
     rows = []
     for episode in episodes:
-        a, b = turning_forces(episode, "proactive"), turning_forces(episode, "centred")
-        rows.append((a, b))
-        print(
-            f" {episode.name:20s} | {a['frontal_rms_N']:7.2f} {a['lateral_rms_N']:7.2f}"
-            f" {a['success']:2.0f} | {b['frontal_rms_N']:7.2f} {b['lateral_rms_N']:7.2f}"
-            f" {b['success']:2.0f}"
-        )
+        for seed in seeds:
+            row = [turning_forces(episode, n, seed, method) for n in names]
+            rows.append(row)
+            print(
+                f" {episode.name:20s} {seed!s:4s} | "
+                + " | ".join(
+                    f"{r['frontal_rms_N']:7.2f} {r['lateral_rms_N']:7.2f} {r['success']:2.0f}"
+                    for r in row
+                )
+            )
     mean = {
-        side: {k: float(np.mean([r[i][k] for r in rows])) for k in rows[0][i]}
-        for i, side in enumerate(("fixed", "centred"))
+        name: {k: float(np.mean([r[i][k] for r in rows])) for k in rows[0][i]}
+        for i, name in enumerate(names)
     }
-    red_f = 1.0 - mean["centred"]["frontal_rms_N"] / mean["fixed"]["frontal_rms_N"]
-    red_l = 1.0 - mean["centred"]["lateral_rms_N"] / mean["fixed"]["lateral_rms_N"]
+    fixed = mean["proactive"]
+    report: dict = {"mean": mean, "runs": len(rows)}
+    for name in names[1:]:
+        red_f = 1.0 - mean[name]["frontal_rms_N"] / fixed["frontal_rms_N"]
+        red_l = 1.0 - mean[name]["lateral_rms_N"] / fixed["lateral_rms_N"]
+        report[name] = {"reduction_frontal": red_f, "reduction_lateral": red_l}
     print(
-        f"mean over {len(rows)}: fixed frontal {mean['fixed']['frontal_rms_N']:.2f} N, lateral"
-        f" {mean['fixed']['lateral_rms_N']:.2f} N, success {mean['fixed']['success']:.2f} |"
-        f" centred frontal {mean['centred']['frontal_rms_N']:.2f} N, lateral"
-        f" {mean['centred']['lateral_rms_N']:.2f} N, success {mean['centred']['success']:.2f}"
-        f" | reduction frontal {red_f:+.0%}, lateral {red_l:+.0%}"
+        f"mean over {len(rows)} runs: "
+        + " | ".join(
+            f"{n} frontal {mean[n]['frontal_rms_N']:.2f} N, lateral {mean[n]['lateral_rms_N']:.2f}"
+            f" N, success {mean[n]['success']:.2f}"
+            + (
+                f" (reduction frontal {report[n]['reduction_frontal']:+.0%}, lateral"
+                f" {report[n]['reduction_lateral']:+.0%})"
+                if n in report
+                else ""
+            )
+            for n in names
+        )
     )
-    return {"mean": mean, "reduction_frontal": red_f, "reduction_lateral": red_l}
+    return report
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -146,10 +180,29 @@ def main(argv: list[str] | None = None) -> dict:
         "--split", choices=("train", "test"), default=None, help="the population's episodes"
     )
     parser.add_argument("--episodes", type=int, default=40, help="episodes of --split drawn")
+    parser.add_argument(
+        "--followers",
+        default="centred,adaptive",
+        help="followers compared with proactive (the fixed centre), comma-separated",
+    )
+    parser.add_argument(
+        "--sim-seeds",
+        default="none",
+        help="--split: simulator seeds, comma-separated ('none': the scenario's own)",
+    )
+    parser.add_argument(
+        "--method",
+        choices=("intention", "lateral_force"),
+        default=None,
+        help="the centre estimator (planner.rotation_centre.method; default: the parameter's)",
+    )
     args = parser.parse_args(argv)
     logging.disable(logging.WARNING)
+    followers = [f for f in args.followers.split(",") if f]
     if args.split is not None:
-        return population_main(args.split, args.episodes)
+        seeds = [None if s == "none" else int(s) for s in args.sim_seeds.split(",")]
+        return population_main(args.split, args.episodes, followers, seeds, args.method)
+    extra = [f for f in followers if f not in ("proactive", "centred")]
     report = {}
     print(
         " episode              | fixed: frontal lateral partner | estimated: frontal lateral"
@@ -158,7 +211,13 @@ def main(argv: list[str] | None = None) -> dict:
     for offset in (0.0, 0.6, 1.2):
         for frontal in (0.0, 0.15):
             sc = turning_scenario(offset, frontal)
-            rows = [(run(sc, "hands", s), run(sc, "estimated", s)) for s in range(args.seeds)]
+            rows = [
+                (run(sc, "hands", s), run(sc, "estimated", s, method=args.method))
+                for s in range(args.seeds)
+            ]
+            others = {
+                f: [run(sc, "hands", s, follower=f) for s in range(args.seeds)] for f in extra
+            }
             a = {k: float(np.mean([r[0][k] for r in rows])) for k in rows[0][0]}
             b = {k: float(np.mean([r[1][k] for r in rows])) for k in rows[0][1]}
             red_f = 1.0 - b["frontal_rms_N"] / a["frontal_rms_N"]
@@ -169,10 +228,16 @@ def main(argv: list[str] | None = None) -> dict:
                 "reduction_frontal": red_f,
                 "reduction_lateral": red_l,
             }
+            tail = ""
+            for f, runs in others.items():
+                o = {k: float(np.mean([r[k] for r in runs])) for k in runs[0]}
+                report[sc.name][f] = o
+                tail += f" | {f}: {o['frontal_rms_N']:7.2f} {o['lateral_rms_N']:7.2f}"
             print(
                 f" {sc.name:20s} | {a['frontal_rms_N']:7.2f} {a['lateral_rms_N']:7.2f}"
                 f" {a['partner_rms_N']:7.2f} | {b['frontal_rms_N']:7.2f} {b['lateral_rms_N']:7.2f}"
                 f" {b['partner_rms_N']:7.2f} {b['centre_m']:8.2f} | {red_f:+6.0%} {red_l:+6.0%}"
+                + tail
             )
     return report
 

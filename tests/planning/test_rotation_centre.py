@@ -26,7 +26,8 @@ def _pivot(centre_m, rate=0.3, seconds=6.0, seed=0, robot_centre=None, walk=0.0,
     rate, about its own estimate (``robot_centre`` None) or about ``robot_centre``."""
     rng = np.random.default_rng(seed)
     m = IntentionEstimatorParameters()
-    est = RotationCentreEstimator(RotationCentreParameters(mode="estimated"), PERIOD, LEVER)
+    params = RotationCentreParameters(mode="estimated", method="intention")
+    est = RotationCentreEstimator(params, PERIOD, LEVER)
     e_f = e_g = e_yaw = 0.0
     for k in range(int(seconds / PERIOD)):
         w_int = rate if (k * PERIOD) % 4.0 < 3.0 else -rate  # turn, then back
@@ -77,8 +78,10 @@ def test_the_first_version_converges_on_its_own_synthetic_pivot():
     assert est.offset_m == pytest.approx(0.6, abs=0.08)
 
 
-def test_no_turn_no_change_and_slow_forgetting():
-    est = RotationCentreEstimator(RotationCentreParameters(mode="estimated"), PERIOD, LEVER)
+@pytest.mark.parametrize("method", ["intention", "lateral_force"])
+def test_no_turn_no_change_and_slow_forgetting(method):
+    params = RotationCentreParameters(mode="estimated", method=method)
+    est = RotationCentreEstimator(params, PERIOD, LEVER)
     est.offset_m = 0.6
     for _ in range(200):  # 1 s without turning, with a lateral force
         est.update((0.0, 0.0, 0.0), (0.0, 10.0, 0.0))
@@ -89,7 +92,7 @@ def test_the_estimate_stays_between_the_grasps():
     # A lateral pull at the grasp with no turn of the partner's wrist reads as a pivot far
     # behind the partner: the estimate stops at the partner's grasp (the lever, 1.0 m here,
     # shorter than max_offset_m).
-    params = RotationCentreParameters(mode="estimated", max_offset_m=1.2)
+    params = RotationCentreParameters(mode="estimated", method="intention", max_offset_m=1.2)
     est = RotationCentreEstimator(params, PERIOD, lever_m=1.0)
     assert _pivot_far(est, 3.0) == pytest.approx(1.0)
     assert _pivot_far(est, -1.0) == 0.0
@@ -148,3 +151,14 @@ def test_the_pose_cues_switch_off_at_zero():
     )
     follower = CentredProactiveFollower(template, thresholds, centre, PERIOD)
     assert _slow_turn(follower) == {Primitive.STOP}
+
+
+def test_the_first_version_stays_between_the_grasps():
+    params = RotationCentreParameters(mode="estimated", method="lateral_force", max_offset_m=1.2)
+    est = RotationCentreEstimator(params, PERIOD, lever_m=1.0)
+    for _ in range(4000):
+        est.update((0.0, 0.0, 0.5), (0.0, 50.0, 0.0))
+    assert est.offset_m == pytest.approx(1.0)
+    for _ in range(4000):
+        est.update((0.0, 0.0, 0.5), (0.0, -50.0, 0.0))
+    assert est.offset_m == 0.0

@@ -42,6 +42,19 @@ class VariableImpedanceParameters(Parameters):
     stiffness_confident: float = param(
         0.5, "-", "K at full confidence, as a fraction of Table II's", ge=0.0, le=1.0
     )
+    damping_uncertain: float = param(
+        1.0,
+        "-",
+        "B at zero confidence (a new guess), as a fraction of Table II's (1: Table II's)",
+        ge=1.0,
+        le=5.0,
+    )
+    directional: bool = param(
+        False,
+        "-",
+        "lower x and y each by the share of the template's translation along it (a walk along "
+        "world x leaves y at Table II's); false: x and y together",
+    )
     damping_stopping: float = param(
         1.0,
         "-",
@@ -137,6 +150,18 @@ class ConfidenceImpedance:
             agreement.append(min(1.0, max(0.0, (ratio - floor) / (1.0 - floor))))
         return np.array([max(agreement[0], agreement[1]), agreement[2]])
 
+    def _axis_share(self, template: Vector, yaw: float) -> tuple[float, float, float, float]:
+        """How much each world axis is along the template's translation (x, y, z, yaw)."""
+        if not self.params.directional:
+            return (1.0, 1.0, 1.0, 1.0)
+        f, lat = float(template[0]), float(template[1])
+        norm = f * f + lat * lat
+        if norm <= 0.0:
+            return (0.0, 0.0, 1.0, 1.0)
+        c, s = math.cos(yaw), math.sin(yaw)
+        wx, wy = c * f - s * lat, s * f + c * lat
+        return (wx * wx / norm, wy * wy / norm, 1.0, 1.0)
+
     def update(
         self,
         time_s: float,
@@ -184,10 +209,13 @@ class ConfidenceImpedance:
         self.confidence += self._rise * (target - self.confidence)
         k = self.nominal_k.copy()
         b = self.nominal_b.copy()
+        share = self._axis_share(template, float(position[3]))
         for axes, conf in (((0, 1), self.confidence[0]), ((3,), self.confidence[1])):
             for i in axes:
-                b[i] *= 1.0 - (1.0 - p.damping_confident) * conf
-                k[i] *= 1.0 - (1.0 - p.stiffness_confident) * conf
+                c_i = conf * share[i]
+                # B from damping_uncertain (c = 0) to damping_confident (c = 1) of Table II's.
+                b[i] *= p.damping_uncertain + (p.damping_confident - p.damping_uncertain) * c_i
+                k[i] *= 1.0 - (1.0 - p.stiffness_confident) * c_i
         if primitive == Primitive.STOP and time_s - self._stop_entered_s < p.stopping_s:
             b[[0, 1, 3]] = self.nominal_b[[0, 1, 3]] * p.damping_stopping
         if primitive is None:

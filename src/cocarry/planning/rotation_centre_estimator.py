@@ -12,7 +12,7 @@ robot's force on the object points along ``+w d``.
 
 Two estimators (``method``):
 
-- ``intention`` (the default): from the partner's intended motion rather than the object's.
+- ``intention``: from the partner's intended motion rather than the object's.
   The Kalman filter of the adaptive follower (:class:`IntentionVelocityEstimator`) reads the
   partner's intended velocity of X, ``(v_f, v_lat, w)``, from the force through the
   partner's nominal impedance and from the motion; the point ``d`` ahead of X that the
@@ -25,10 +25,13 @@ Two estimators (``method``):
   moves X, and so the lateral force) enters both only as far as the partner disagrees with
   it, so the estimate does not feed on the robot's own rotation. L is the lever between the
   two grasps (the centre lies on the table).
-- ``lateral_force`` (the first version): follows the lateral force in the direction of the
-  turn, ``dd/dt = gain * F_lateral * sign(w)``, until it averages zero. Stable on a partner
-  whose only lateral force is the centre's error, it runs away once the follower turns on its
-  own (a heading lag, a walk read in a turn also make lateral force).
+- ``lateral_force`` (the default, the first version): follows the lateral force in the
+  direction of the turn, ``dd/dt = gain * F_lateral * sign(w)``, until it averages zero.
+  Stable on a partner whose only lateral force is the centre's error, it runs away once the
+  follower turns on its own (a heading lag, a walk read in a turn also make lateral force).
+  On the population's train split it still does better than ``intention``, whose nominal
+  partner model differs from each drawn partner's and reads turns about X as turns about
+  points up to the far grasp (docs/results.md, issue 14, session 5).
 
 Both forget slowly (``forget_s``) when the dyad does not turn.
 """
@@ -55,11 +58,11 @@ class RotationCentreParameters(Parameters):
         choices=["hands", "estimated"],
     )
     method: str = param(
-        "intention",
+        "lateral_force",
         "-",
-        "intention: least squares of v_lat = -w d on the partner's intended velocity (the "
-        "adaptive follower's Kalman filter); lateral_force: d follows the lateral force (the "
-        "first version, unstable once the follower turns on its own)",
+        "lateral_force: d follows the lateral force (chosen on the train split; runs away "
+        "once the follower turns on its own); intention: least squares of v_lat = -w d on "
+        "the partner's intended velocity (the adaptive follower's Kalman filter)",
         choices=["intention", "lateral_force"],
     )
     memory_s: float = param(

@@ -28,13 +28,28 @@ def _check(schedule, tolerance=1e-6):
     assert total.max() <= schedule.bound_j + tolerance
 
 
+# The schedule's switches beyond the first version: B above Table II's when uncertain, x and
+# y lowered by direction, a delay before confidence, the translation's agreement as a vector.
+OPTIONS = {
+    "first version": {},
+    "all switches": {
+        "damping_uncertain": 1.3,
+        "directional": True,
+        "confidence_delay_s": 0.5,
+        "agreement": "vector",
+        "stiffness_confident": 0.3,
+    },
+}
+
+
+@pytest.mark.parametrize("options", OPTIONS)
 @pytest.mark.parametrize("seed", range(6))
-def test_the_bound_holds_against_random_partners_and_plans(seed):
+def test_the_bound_holds_against_random_partners_and_plans(seed, options):
     """Random forces, random primitive guesses and templates, random Xd: the tank stays above
     its floor and W + S + T <= S(0) + T(0)."""
     rng = np.random.default_rng(seed)
     params = VariableImpedanceParameters(
-        enabled=True, tank=EnergyTankParameters(initial_j=0.2, capacity_j=0.5)
+        enabled=True, tank=EnergyTankParameters(initial_j=0.2, capacity_j=0.5), **OPTIONS[options]
     )
     schedule = ConfidenceImpedance(params, AdmittanceGains(), PERIOD)
     law = schedule.law
@@ -118,3 +133,51 @@ def test_in_the_dyad_with_random_partners_the_tank_never_empties_below_its_floor
     _check(schedule, tolerance=1e-3 * schedule.bound_j + 1e-3)
     # The schedule did act: B went below Table II's while the follower was confident.
     assert min(s.damping[0] for s in schedule.trace) < 0.8 * 85.0
+
+
+def _walk_gains(**options):
+    """The gains after 3 s of a walk along world x that the object follows, V = 0.3 m/s, with
+    the adaptive follower's small steering terms on the other components."""
+    params = VariableImpedanceParameters(enabled=True, **options)
+    schedule = ConfidenceImpedance(params, AdmittanceGains(), PERIOD)
+    template = np.array([0.3, 0.01, 0.004])
+    velocity = np.array([0.3, 0.0, 0.0, 0.003])
+    for k in range(600):
+        t = k * PERIOD
+        x = np.array([0.3 * t, 0.0, 0.75, 0.0])
+        schedule.update(
+            t, Primitive.WALK, template, x, velocity, x, velocity, np.zeros(4), np.zeros(4)
+        )
+    return schedule.law.stiffness, schedule.law.damping
+
+
+def test_small_steering_terms_give_no_confidence_with_the_vector_agreement():
+    # axes: V_yaw = 0.004 rad/s met by 0.003 rad/s reads as confidence in a turn: B_yaw drops.
+    _, b_axes = _walk_gains()
+    assert b_axes[3] < 0.8 * 50.0
+    _, b_vector = _walk_gains(agreement="vector")
+    assert b_vector[3] == pytest.approx(50.0)
+    assert b_vector[0] == pytest.approx(0.45 * 85.0, rel=0.02)
+
+
+def test_the_directional_schedule_leaves_the_axis_across_the_walk_alone():
+    k, b = _walk_gains(agreement="vector", directional=True)
+    assert b[0] == pytest.approx(0.45 * 85.0, rel=0.02)
+    assert k[0] == pytest.approx(0.5 * 40.0, rel=0.02)
+    assert b[1] > 0.99 * 85.0 and k[1] > 0.99 * 40.0
+
+
+def test_the_uncertain_damping_and_the_delay():
+    params = VariableImpedanceParameters(
+        enabled=True, damping_uncertain=1.3, confidence_delay_s=1.0
+    )
+    schedule = ConfidenceImpedance(params, AdmittanceGains(), PERIOD)
+    template, velocity = np.array([0.3, 0.0, 0.0]), np.array([0.3, 0.0, 0.0, 0.0])
+    x = np.array([0.0, 0.0, 0.75, 0.0])
+    args = (x, velocity, x, velocity, np.zeros(4), np.zeros(4))
+    for k in range(int(0.9 / PERIOD)):  # held for less than the delay: no confidence yet
+        schedule.update(k * PERIOD, Primitive.WALK, template, *args)
+    assert schedule.law.damping[0] == pytest.approx(1.3 * 85.0)
+    for k in range(int(0.9 / PERIOD), int(4.0 / PERIOD)):
+        schedule.update(k * PERIOD, Primitive.WALK, template, *args)
+    assert schedule.law.damping[0] == pytest.approx(0.45 * 85.0, rel=0.02)

@@ -66,6 +66,27 @@ class VariableImpedanceParameters(Parameters):
     confidence_rise_s: float = param(
         0.6, "s", "time constant with which the confidence grows", gt=0.0, le=10.0
     )
+    confidence_delay_s: float = param(
+        0.0,
+        "s",
+        "time a primitive is held before its confidence starts to rise (0: at once)",
+        ge=0.0,
+        le=10.0,
+    )
+    agreement: str = param(
+        "axes",
+        "-",
+        "axes: the larger of the frontal and lateral ratios of measured velocity to V, and the "
+        "yaw's, every non-zero V counting; vector: the translation's ratio along V's direction "
+        "and the yaw's, V under agreement_min_speed / _rate counting for none",
+        choices=["axes", "vector"],
+    )
+    agreement_min_speed: float = param(
+        0.05, "m/s", "vector: least translation speed of V that gives confidence", ge=0.0
+    )
+    agreement_min_rate: float = param(
+        0.05, "rad/s", "vector: least yaw rate of V that gives confidence", ge=0.0
+    )
     agreement_floor: float = param(
         0.5,
         "-",
@@ -111,6 +132,7 @@ class ConfidenceImpedance:
         self.confidence = np.zeros(2)  # translation (x, y together), yaw
         self._primitive: Primitive | None = None
         self._stop_entered_s = -math.inf
+        self._primitive_since_s = -math.inf
         self._rise = -math.expm1(-period_s / params.confidence_rise_s)
         self._last_error_rate = np.zeros(4)
         self._last_force = np.zeros(4)
@@ -140,6 +162,8 @@ class ConfidenceImpedance:
         vx, vy, _, w = velocity.tolist()
         measured = (c * vx + s * vy, -s * vx + c * vy, w)
         floor = self.params.agreement_floor
+        if self.params.agreement == "vector":
+            return self._vector_agreement(template, measured)
         agreement = []
         for i in range(3):
             v = float(template[i])
@@ -149,6 +173,23 @@ class ConfidenceImpedance:
             ratio = measured[i] / v
             agreement.append(min(1.0, max(0.0, (ratio - floor) / (1.0 - floor))))
         return np.array([max(agreement[0], agreement[1]), agreement[2]])
+
+    def _vector_agreement(self, template: Vector, measured: tuple[float, float, float]) -> Vector:
+        """The translation's agreement along the template's (x, y) direction, the yaw rate's;
+        a component of V under the minimum speed or rate gives none (the adaptive follower's
+        steering terms are small and would make a ratio of two small numbers)."""
+        p = self.params
+        f, lat, ang = float(template[0]), float(template[1]), float(template[2])
+
+        def scaled(ratio: float) -> float:
+            return min(1.0, max(0.0, (ratio - p.agreement_floor) / (1.0 - p.agreement_floor)))
+
+        norm = f * f + lat * lat
+        translation = 0.0
+        if norm >= p.agreement_min_speed**2:
+            translation = scaled((measured[0] * f + measured[1] * lat) / norm)
+        rotation = scaled(measured[2] / ang) if abs(ang) >= p.agreement_min_rate else 0.0
+        return np.array([translation, rotation])
 
     def _axis_share(self, template: Vector, yaw: float) -> tuple[float, float, float, float]:
         """How much each world axis is along the template's translation (x, y, z, yaw)."""
@@ -205,7 +246,10 @@ class ConfidenceImpedance:
                 self._stop_entered_s = time_s
             self.confidence[:] = 0.0  # a new guess: not trusted yet
             self._primitive = primitive
+            self._primitive_since_s = time_s
         target = self._target_confidence(primitive, template, float(position[3]), velocity)
+        if time_s - self._primitive_since_s < p.confidence_delay_s:
+            target[:] = 0.0
         self.confidence += self._rise * (target - self.confidence)
         k = self.nominal_k.copy()
         b = self.nominal_b.copy()

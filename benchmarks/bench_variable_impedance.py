@@ -9,6 +9,11 @@ robot's frontal force RMS, success, and for the scheduled runs the tank's lowest
 the largest excess of W + S + T over the bound S(0) + T(0) (W the energy the scheduled
 feedback gave the object, S the admittance's storage, T the tank): the bound holds if it is
 <= 0 up to the discretisation.
+
+``--follower`` picks the follower (``adaptive``: the best one); ``--set NAME=VALUE`` (repeated)
+replaces fields of ``[variable_impedance]`` for the scheduled runs (e.g. ``--set
+agreement=vector --set directional=true``); ``--start`` the first episode; ``--workers`` (at
+most 2) runs episodes in parallel processes (the figures do not depend on it).
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
+from multiprocessing import Pool
 
 import numpy as np
 
@@ -25,9 +31,21 @@ from cocarry.scenario import load_scenario, shipped_scenarios
 from cocarry.simulation.dyad.dyad_simulator import DyadSimulator
 
 
-def run_episode(scenario, scheduled: bool, follower: str = "proactive") -> dict[str, float]:
+def _value(text: str):
+    """A --set value: true/false, a number, else the text."""
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def run_episode(
+    scenario, scheduled: bool, follower: str = "proactive", overrides: dict | None = None
+) -> dict[str, float]:
     if scheduled:
-        vi = dataclasses.replace(scenario.variable_impedance, enabled=True)
+        vi = dataclasses.replace(scenario.variable_impedance, enabled=True, **(overrides or {}))
         scenario = dataclasses.replace(scenario, variable_impedance=vi)
     sim = DyadSimulator(scenario, follower=follower)
     sim.run()
@@ -50,6 +68,15 @@ def run_episode(scenario, scheduled: bool, follower: str = "proactive") -> dict[
     return out
 
 
+def _pair(job):
+    scenario, follower, overrides = job
+    logging.disable(logging.WARNING)
+    return (
+        run_episode(scenario, False, follower),
+        run_episode(scenario, True, follower, overrides),
+    )
+
+
 def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=20, help="test-split episodes")
@@ -62,20 +89,39 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument(
         "--shipped", action="store_true", help="the shipped scenarios instead of the test split"
     )
+    parser.add_argument("--start", type=int, default=0, help="first episode of the split")
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a [variable_impedance] field for the scheduled runs (repeatable)",
+    )
+    parser.add_argument("--workers", type=int, default=1, choices=(1, 2), help="processes")
     args = parser.parse_args(argv)
     logging.disable(logging.WARNING)
+    overrides = {}
+    for item in args.set:
+        name, _, value = item.partition("=")
+        overrides[name] = _value(value)
     if args.shipped:
         scenarios = [load_scenario(n) for n in shipped_scenarios()]
     else:
-        episodes = draw_episodes(load_population(None), args.split, args.episodes, seed=0)
+        episodes = draw_episodes(
+            load_population(None), args.split, args.episodes, seed=0, start=args.start
+        )
         scenarios = [e.scenario for e in episodes]
+    jobs = [(scenario, args.follower, overrides) for scenario in scenarios]
+    if args.workers > 1:
+        with Pool(args.workers) as pool:
+            pairs = pool.map(_pair, jobs, chunksize=1)
+    else:
+        pairs = [_pair(job) for job in jobs]
     rows = []
     print(
         " episode              | constant: ok F_partner | scheduled: ok F_partner tank_min excess"
     )
-    for scenario in scenarios:
-        a = run_episode(scenario, False, args.follower)
-        b = run_episode(scenario, True, args.follower)
+    for scenario, (a, b) in zip(scenarios, pairs, strict=True):
         rows.append((a, b))
         print(
             f" {scenario.name:20s} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"

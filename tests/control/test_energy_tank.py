@@ -37,6 +37,7 @@ OPTIONS = {
         "directional": True,
         "confidence_delay_s": 0.5,
         "agreement": "vector",
+        "reset_on": "components",
         "stiffness_confident": 0.3,
     },
 }

@@ -73,6 +73,13 @@ class VariableImpedanceParameters(Parameters):
         ge=0.0,
         le=10.0,
     )
+    reset_on: str = param(
+        "primitive",
+        "-",
+        "primitive: any new primitive restarts both confidences; components: only the group "
+        "(translation, yaw) whose active components it changes",
+        choices=["primitive", "components"],
+    )
     agreement: str = param(
         "axes",
         "-",
@@ -244,7 +251,16 @@ class ConfidenceImpedance:
         if primitive != self._primitive:
             if primitive == Primitive.STOP:
                 self._stop_entered_s = time_s
-            self.confidence[:] = 0.0  # a new guess: not trusted yet
+            if p.reset_on == "primitive" or primitive is None or self._primitive is None:
+                self.confidence[:] = 0.0  # a new guess: not trusted yet
+            else:
+                # Only the groups whose components the new guess changes (Walk -> Walk/Turn
+                # keeps the walk's confidence).
+                old, new = self._primitive.active_components, primitive.active_components
+                if old[:2] != new[:2]:
+                    self.confidence[0] = 0.0
+                if old[2] != new[2]:
+                    self.confidence[1] = 0.0
             self._primitive = primitive
             self._primitive_since_s = time_s
         target = self._target_confidence(primitive, template, float(position[3]), velocity)

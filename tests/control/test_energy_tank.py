@@ -30,8 +30,15 @@ def _check(schedule, tolerance=1e-6):
 
 # The schedule's switches beyond the first version: B above Table II's when uncertain, x and
 # y lowered by direction, a delay before confidence, the translation's agreement as a vector.
+FIRST_VERSION = {
+    "agreement": "axes",
+    "reset_on": "primitive",
+    "directional": False,
+    "damping_uncertain": 1.0,
+}
 OPTIONS = {
-    "first version": {},
+    "first version": FIRST_VERSION,
+    "defaults": {},
     "all switches": {
         "damping_uncertain": 1.3,
         "directional": True,
@@ -154,9 +161,9 @@ def _walk_gains(**options):
 
 def test_small_steering_terms_give_no_confidence_with_the_vector_agreement():
     # axes: V_yaw = 0.004 rad/s met by 0.003 rad/s reads as confidence in a turn: B_yaw drops.
-    _, b_axes = _walk_gains()
+    _, b_axes = _walk_gains(**FIRST_VERSION)
     assert b_axes[3] < 0.8 * 50.0
-    _, b_vector = _walk_gains(agreement="vector")
+    _, b_vector = _walk_gains(**{**FIRST_VERSION, "agreement": "vector"})
     assert b_vector[3] == pytest.approx(50.0)
     assert b_vector[0] == pytest.approx(0.45 * 85.0, rel=0.02)
 

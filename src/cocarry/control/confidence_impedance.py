@@ -8,9 +8,15 @@ confidence restarts from zero; when the planner goes to Stop the damping is rais
 so that the dyad stops firmly. Every rise of K is paid from an :class:`EnergyTank`, so the
 schedule never makes the robot inject energy beyond the tank's bound.
 
-The law (3) is diagonal in the world frame; the frontal and lateral confidence therefore set
-one scale for x and y together (the larger of the two: Walk and Side never run together),
-and the angular confidence the yaw axis. z keeps its constant gains.
+The law (3) is diagonal in the world frame. By default (session 5, chosen on the train split
+with the adaptive follower) the translation's confidence is the measured velocity's agreement
+along V's direction (components of V under a minimum speed or rate give none), a new
+primitive restarts only the group (translation, yaw) whose components it changes, x and y are
+each lowered by the share of V's translation along them, and B is raised above Table II's at
+zero confidence. The first version (the larger of the frontal and lateral agreements, every
+non-zero V counting, both groups restarted, x and y together, Table II's B at zero
+confidence) is ``agreement = "axes"``, ``reset_on = "primitive"``, ``directional = false``,
+``damping_uncertain = 1``. z keeps its constant gains.
 """
 
 from __future__ import annotations
@@ -43,17 +49,18 @@ class VariableImpedanceParameters(Parameters):
         0.5, "-", "K at full confidence, as a fraction of Table II's", ge=0.0, le=1.0
     )
     damping_uncertain: float = param(
-        1.0,
+        1.3,
         "-",
-        "B at zero confidence (a new guess), as a fraction of Table II's (1: Table II's)",
+        "B at zero confidence (a new guess, Stop), as a fraction of Table II's (chosen on the "
+        "train split with the adaptive follower; 1: Table II's, the first version)",
         ge=1.0,
         le=5.0,
     )
     directional: bool = param(
-        False,
+        True,
         "-",
         "lower x and y each by the share of the template's translation along it (a walk along "
-        "world x leaves y at Table II's); false: x and y together",
+        "world x leaves y at Table II's); false: x and y together (the first version)",
     )
     damping_stopping: float = param(
         1.0,
@@ -74,18 +81,19 @@ class VariableImpedanceParameters(Parameters):
         le=10.0,
     )
     reset_on: str = param(
-        "primitive",
+        "components",
         "-",
-        "primitive: any new primitive restarts both confidences; components: only the group "
-        "(translation, yaw) whose active components it changes",
+        "components: a new primitive restarts only the group (translation, yaw) whose active "
+        "components it changes; primitive: both (the first version)",
         choices=["primitive", "components"],
     )
     agreement: str = param(
-        "axes",
+        "vector",
         "-",
-        "axes: the larger of the frontal and lateral ratios of measured velocity to V, and the "
-        "yaw's, every non-zero V counting; vector: the translation's ratio along V's direction "
-        "and the yaw's, V under agreement_min_speed / _rate counting for none",
+        "vector: the translation's ratio of measured velocity to V along V's direction and "
+        "the yaw's, V under agreement_min_speed / _rate counting for none; axes: the larger "
+        "of the frontal and lateral ratios and the yaw's, every non-zero V counting (the "
+        "first version)",
         choices=["axes", "vector"],
     )
     agreement_min_speed: float = param(

@@ -8,9 +8,15 @@ confidence restarts from zero; when the planner goes to Stop the damping is rais
 so that the dyad stops firmly. Every rise of K is paid from an :class:`EnergyTank`, so the
 schedule never makes the robot inject energy beyond the tank's bound.
 
-The law (3) is diagonal in the world frame; the frontal and lateral confidence therefore set
-one scale for x and y together (the larger of the two: Walk and Side never run together),
-and the angular confidence the yaw axis. z keeps its constant gains.
+The law (3) is diagonal in the world frame. By default (session 5, chosen on the train split
+with the adaptive follower) the translation's confidence is the measured velocity's agreement
+along V's direction (components of V under a minimum speed or rate give none), a new
+primitive restarts only the group (translation, yaw) whose components it changes, x and y are
+each lowered by the share of V's translation along them, and B is raised above Table II's at
+zero confidence. The first version (the larger of the frontal and lateral agreements, every
+non-zero V counting, both groups restarted, x and y together, Table II's B at zero
+confidence) is ``agreement = "axes"``, ``reset_on = "primitive"``, ``directional = false``,
+``damping_uncertain = 1``. z keeps its constant gains.
 """
 
 from __future__ import annotations
@@ -42,6 +48,20 @@ class VariableImpedanceParameters(Parameters):
     stiffness_confident: float = param(
         0.5, "-", "K at full confidence, as a fraction of Table II's", ge=0.0, le=1.0
     )
+    damping_uncertain: float = param(
+        1.3,
+        "-",
+        "B at zero confidence (a new guess, Stop), as a fraction of Table II's (chosen on the "
+        "train split with the adaptive follower; 1: Table II's, the first version)",
+        ge=1.0,
+        le=5.0,
+    )
+    directional: bool = param(
+        True,
+        "-",
+        "lower x and y each by the share of the template's translation along it (a walk along "
+        "world x leaves y at Table II's); false: x and y together (the first version)",
+    )
     damping_stopping: float = param(
         1.0,
         "-",
@@ -52,6 +72,35 @@ class VariableImpedanceParameters(Parameters):
     stopping_s: float = param(1.0, "s", "how long after entering Stop B stays raised", ge=0.0)
     confidence_rise_s: float = param(
         0.6, "s", "time constant with which the confidence grows", gt=0.0, le=10.0
+    )
+    confidence_delay_s: float = param(
+        0.0,
+        "s",
+        "time a primitive is held before its confidence starts to rise (0: at once)",
+        ge=0.0,
+        le=10.0,
+    )
+    reset_on: str = param(
+        "components",
+        "-",
+        "components: a new primitive restarts only the group (translation, yaw) whose active "
+        "components it changes; primitive: both (the first version)",
+        choices=["primitive", "components"],
+    )
+    agreement: str = param(
+        "vector",
+        "-",
+        "vector: the translation's ratio of measured velocity to V along V's direction and "
+        "the yaw's, V under agreement_min_speed / _rate counting for none; axes: the larger "
+        "of the frontal and lateral ratios and the yaw's, every non-zero V counting (the "
+        "first version)",
+        choices=["axes", "vector"],
+    )
+    agreement_min_speed: float = param(
+        0.05, "m/s", "vector: least translation speed of V that gives confidence", ge=0.0
+    )
+    agreement_min_rate: float = param(
+        0.05, "rad/s", "vector: least yaw rate of V that gives confidence", ge=0.0
     )
     agreement_floor: float = param(
         0.5,
@@ -98,6 +147,7 @@ class ConfidenceImpedance:
         self.confidence = np.zeros(2)  # translation (x, y together), yaw
         self._primitive: Primitive | None = None
         self._stop_entered_s = -math.inf
+        self._primitive_since_s = -math.inf
         self._rise = -math.expm1(-period_s / params.confidence_rise_s)
         self._last_error_rate = np.zeros(4)
         self._last_force = np.zeros(4)
@@ -127,6 +177,8 @@ class ConfidenceImpedance:
         vx, vy, _, w = velocity.tolist()
         measured = (c * vx + s * vy, -s * vx + c * vy, w)
         floor = self.params.agreement_floor
+        if self.params.agreement == "vector":
+            return self._vector_agreement(template, measured)
         agreement = []
         for i in range(3):
             v = float(template[i])
@@ -136,6 +188,35 @@ class ConfidenceImpedance:
             ratio = measured[i] / v
             agreement.append(min(1.0, max(0.0, (ratio - floor) / (1.0 - floor))))
         return np.array([max(agreement[0], agreement[1]), agreement[2]])
+
+    def _vector_agreement(self, template: Vector, measured: tuple[float, float, float]) -> Vector:
+        """The translation's agreement along the template's (x, y) direction, the yaw rate's;
+        a component of V under the minimum speed or rate gives none (the adaptive follower's
+        steering terms are small and would make a ratio of two small numbers)."""
+        p = self.params
+        f, lat, ang = float(template[0]), float(template[1]), float(template[2])
+
+        def scaled(ratio: float) -> float:
+            return min(1.0, max(0.0, (ratio - p.agreement_floor) / (1.0 - p.agreement_floor)))
+
+        norm = f * f + lat * lat
+        translation = 0.0
+        if norm >= p.agreement_min_speed**2:
+            translation = scaled((measured[0] * f + measured[1] * lat) / norm)
+        rotation = scaled(measured[2] / ang) if abs(ang) >= p.agreement_min_rate else 0.0
+        return np.array([translation, rotation])
+
+    def _axis_share(self, template: Vector, yaw: float) -> tuple[float, float, float, float]:
+        """How much each world axis is along the template's translation (x, y, z, yaw)."""
+        if not self.params.directional:
+            return (1.0, 1.0, 1.0, 1.0)
+        f, lat = float(template[0]), float(template[1])
+        norm = f * f + lat * lat
+        if norm <= 0.0:
+            return (0.0, 0.0, 1.0, 1.0)
+        c, s = math.cos(yaw), math.sin(yaw)
+        wx, wy = c * f - s * lat, s * f + c * lat
+        return (wx * wx / norm, wy * wy / norm, 1.0, 1.0)
 
     def update(
         self,
@@ -178,16 +259,31 @@ class ConfidenceImpedance:
         if primitive != self._primitive:
             if primitive == Primitive.STOP:
                 self._stop_entered_s = time_s
-            self.confidence[:] = 0.0  # a new guess: not trusted yet
+            if p.reset_on == "primitive" or primitive is None or self._primitive is None:
+                self.confidence[:] = 0.0  # a new guess: not trusted yet
+            else:
+                # Only the groups whose components the new guess changes (Walk -> Walk/Turn
+                # keeps the walk's confidence).
+                old, new = self._primitive.active_components, primitive.active_components
+                if old[:2] != new[:2]:
+                    self.confidence[0] = 0.0
+                if old[2] != new[2]:
+                    self.confidence[1] = 0.0
             self._primitive = primitive
+            self._primitive_since_s = time_s
         target = self._target_confidence(primitive, template, float(position[3]), velocity)
+        if time_s - self._primitive_since_s < p.confidence_delay_s:
+            target[:] = 0.0
         self.confidence += self._rise * (target - self.confidence)
         k = self.nominal_k.copy()
         b = self.nominal_b.copy()
+        share = self._axis_share(template, float(position[3]))
         for axes, conf in (((0, 1), self.confidence[0]), ((3,), self.confidence[1])):
             for i in axes:
-                b[i] *= 1.0 - (1.0 - p.damping_confident) * conf
-                k[i] *= 1.0 - (1.0 - p.stiffness_confident) * conf
+                c_i = conf * share[i]
+                # B from damping_uncertain (c = 0) to damping_confident (c = 1) of Table II's.
+                b[i] *= p.damping_uncertain + (p.damping_confident - p.damping_uncertain) * c_i
+                k[i] *= 1.0 - (1.0 - p.stiffness_confident) * c_i
         if primitive == Primitive.STOP and time_s - self._stop_entered_s < p.stopping_s:
             b[[0, 1, 3]] = self.nominal_b[[0, 1, 3]] * p.damping_stopping
         if primitive is None:

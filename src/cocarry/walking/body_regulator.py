@@ -37,8 +37,10 @@ class BodyFollowsHandsRegulator:
     axis) the output is zero and the integral cleared: the generator stands only once every
     reference is below its standing threshold, so the integral alone would otherwise keep the
     robot stepping in place after any walk. The rest is left once the hands move (a
-    feed-forward beyond its dead-zone) or the output exceeds ``params.resume_velocity``
-    (hysteresis for an error hovering at a dead-zone edge).
+    feed-forward beyond its dead-zone, or beyond ``params.resume_feedforward_*`` if set) or
+    the proportional output exceeds ``params.resume_velocity`` (hysteresis for an error
+    hovering at a dead-zone edge). With ``params.rest_after_s`` the output must stay below
+    the rest threshold that long before the rest begins.
 
     Feed-forward (``params.feedforward``, on by default; not in the paper): the velocity of the
     desired CoM pose, in the robot frame, through a dead-zone (the noise of the estimate: the
@@ -65,6 +67,7 @@ class BodyFollowsHandsRegulator:
         self.rest_ticks = 0
         #: At rest: the output stays zero until it exceeds ``params.resume_velocity``.
         self.resting = False
+        self._below_rest_s = 0.0
 
     def _clear_integral(self) -> None:
         self.lateral_integral_m_s = 0.0
@@ -75,6 +78,7 @@ class BodyFollowsHandsRegulator:
         """Clear the integral term, the rest latch and the hands' velocity estimate."""
         self._clear_integral()
         self.resting = False
+        self._below_rest_s = 0.0
         self._last_time = None
         self._last_hands = None
         self._hands_velocity = (0.0, 0.0, 0.0)
@@ -125,6 +129,7 @@ class BodyFollowsHandsRegulator:
         vy = p.gain_y * _dead_zone(ey, p.dead_zone_y_m)
         wz = p.gain_yaw * _dead_zone(eyaw, p.dead_zone_yaw_rad)
         inside_dead_zones = vx == 0.0 and vy == 0.0 and wz == 0.0
+        largest_proportional = max(abs(vx), abs(vy), abs(wz))
         hvx, hvy, hwz = hands_velocity
         if p.feedforward:
             # Velocity of the desired CoM, c_d = hands - offset (cos, sin)(yaw):
@@ -144,10 +149,21 @@ class BodyFollowsHandsRegulator:
             vx, vy, wz = vx + ff[0], vy + ff[1], wz + ff[2]
         largest = max(abs(vx), abs(vy), abs(wz))
         # While resting, an error hovering at a dead-zone edge does not restart the legs
-        # (hysteresis), but moving hands (a feed-forward beyond its dead-zone) do at once.
-        hands_still = self.feedforward_local == (0.0, 0.0, 0.0)
-        if largest < p.rest_velocity or (
-            self.resting and hands_still and largest <= p.resume_velocity
+        # (hysteresis), but moving hands (a feed-forward beyond its dead-zone, or beyond
+        # ``resume_feedforward_*`` if set) do at once.
+        ffx, ffy, ffw = self.feedforward_local
+        hands_still = (
+            abs(ffx) <= p.resume_feedforward_m_s
+            and abs(ffy) <= p.resume_feedforward_m_s
+            and abs(ffw) <= p.resume_feedforward_rad_s
+        )
+        if largest < p.rest_velocity and not self.resting:
+            self._below_rest_s += dt
+        else:
+            self._below_rest_s = 0.0
+        settled = self._below_rest_s >= p.rest_after_s - 1e-9
+        if (largest < p.rest_velocity and settled) or (
+            self.resting and hands_still and largest_proportional <= p.resume_velocity
         ):
             # At rest: nothing to follow but the integral, which must not walk alone (the
             # generator stands only once every reference is below its standing threshold, so

@@ -46,6 +46,27 @@ class BodyFollowsHandsParameters(Parameters):
         "not start and stop the legs); moving hands end the rest at once",
         gt=0,
     )
+    resume_feedforward_m_s: float = param(
+        0.0,
+        "m/s",
+        "at rest, the hands' feed-forward ends the rest once it exceeds this on a horizontal "
+        "axis (0: any feed-forward beyond its dead-zone ends it at once)",
+        ge=0,
+    )
+    resume_feedforward_rad_s: float = param(
+        0.0,
+        "rad/s",
+        "at rest, the feed-forward yaw rate ends the rest once it exceeds this (0: any beyond "
+        "its dead-zone)",
+        ge=0,
+    )
+    rest_after_s: float = param(
+        0.0,
+        "s",
+        "the output must stay below ``rest_velocity`` this long before the regulator rests "
+        "(0: at once), so that a momentary lull in a walk does not stop the legs",
+        ge=0,
+    )
     feedforward: bool = param(
         True,
         "-",

@@ -410,6 +410,28 @@ def talos_walking_parameters() -> WalkingParameters:
     )
 
 
+def talos_regulator_parameters() -> BodyFollowsHandsParameters:
+    """The body regulator of the humanoid: it stands still when the hands rest (issue 11).
+
+    The generator's defaults rest below 1 cm/s and resume above 2 cm/s or as soon as the
+    hands' feed-forward leaves its dead-zone. On TALOS a stopped robot then never stood: an
+    error of 3 cm behind X kept a 2 cm/s reference (the hands creep to their equilibrium
+    with the partner), each step's jerk on the wrists moved X and Xd by a few cm, which
+    restarted the legs (5 of 45 runs stood at the end, measured). Here the robot rests once
+    its reference has stayed below 5 cm/s for 0.4 s (a frontal error within 4.5 cm) and
+    resumes above 10 cm/s, or once the hands' planned velocity exceeds 0.1 m/s or 0.1 rad/s:
+    a partner walking off gives that within a few tenths of a second; the arms take the few
+    centimetres meanwhile.
+    """
+    return BodyFollowsHandsParameters(
+        rest_velocity=0.05,
+        resume_velocity=0.1,
+        resume_feedforward_m_s=0.1,
+        resume_feedforward_rad_s=0.1,
+        rest_after_s=0.4,
+    )
+
+
 @dataclass(frozen=True)
 class MujocoSimulatorParameters(Parameters):
     """The MuJoCo backend of a scenario run: host, walking, balance and failure checks."""
@@ -423,7 +445,7 @@ class MujocoSimulatorParameters(Parameters):
         talos_walking_parameters(), "-", "Walking pattern generator (CoM height set at run time)"
     )
     regulator: BodyFollowsHandsParameters = param(
-        BodyFollowsHandsParameters(),
+        talos_regulator_parameters(),
         "-",
         "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
     )
@@ -485,6 +507,15 @@ class MujocoSimulatorParameters(Parameters):
         "Time constant over which a touchdown's re-anchoring of the IK's frame is blended out "
         "of the hands' target (ReanchorBlend); None: at once (the IK then jerked the arms and "
         "torso by up to 0.2 rad in one tick at touchdowns, measured)",
+        gt=0.0,
+    )
+    touchdown_cue_hold_s: float | None = param(
+        0.25,
+        "s",
+        "After each touchdown (a sole's force sensor starts reading a load) the planner reads "
+        "the wrench and dX from before it for this long (TouchdownCueHold; the law keeps the "
+        "raw F): a heel strike jerked the wrists by up to 68 N in 0.15 s and the follower "
+        "took a walk for a stop (measured); None: off",
         gt=0.0,
     )
     fall_pelvis_height_m: float = param(

@@ -27,6 +27,7 @@ from cocarry.safety.legs_status import LegsStatus
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
+from cocarry.sensing.touchdown_cue_hold import TouchdownCueHold
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.fault_injector import FaultInjector
 from cocarry.simulation.faulty_solver import FaultySolver
@@ -215,6 +216,15 @@ class MujocoSimulator(SimulationHost):
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
         self.controller = build_controller(self.carry_scenario, self.intention, self.follower)
+        # the planner's cues held over the robot's own footfalls (the law keeps the raw F)
+        self.cue_hold = (
+            TouchdownCueHold(p.touchdown_cue_hold_s, self.period_s, self.controller.cue_filter)
+            if p.touchdown_cue_hold_s is not None
+            else None
+        )
+        if self.cue_hold is not None:
+            self.controller.cue_filter = self.cue_hold
+        self._soles_loaded = {"left": True, "right": True}
         self.leader_device = leader_device or build_leader_device(scenario)
         m = table.mass_kg
         self.sensor = ForceSensor(
@@ -476,6 +486,7 @@ class MujocoSimulator(SimulationHost):
         marks["partner_model"] += host.timings_s["partner"] - before["partner"]
         clock = time.perf_counter()
         assert host.last_wrench is not None  # set by every host step
+        self._detect_touchdowns()
         self.true_wrench = host.last_wrench.planar()
         self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
         applied = host.partner.last_wrench_joint
@@ -523,6 +534,17 @@ class MujocoSimulator(SimulationHost):
         lap("other")
         for name, value in marks.items():
             self.timings_s[name] += value
+
+    def _detect_touchdowns(self) -> None:
+        # a sole that starts carrying a load: the robot's own footfall (its sole sensors)
+        soles = self.host.last_sole_wrenches
+        landed = False
+        for side, loaded in self._soles_loaded.items():
+            now = soles[side].in_contact if side in soles else loaded
+            landed |= now and not loaded
+            self._soles_loaded[side] = now
+        if landed and self.cue_hold is not None:
+            self.cue_hold.touchdown()
 
     def _check_failure(self, t: float) -> None:
         p = self.parameters

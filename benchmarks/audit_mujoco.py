@@ -3,7 +3,8 @@
 Run with::
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/audit_mujoco.py \
-        [--seeds 0-7] [--scenarios straight_walk,two_doors,...] [--jobs 1] [--out audit.jsonl]
+        [--seeds 0-7] [--scenarios straight_walk,two_doors,...] [--jobs 1] [--out audit.jsonl] \
+        [--frames DIR]
 
 For each run it prints one JSON line: the failure (fall, drop) if any, the largest gap between
 X and the hands' middle, the largest joint speed of the simulated robot over its URDF limit
@@ -57,8 +58,14 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
-def audit_run(name: str, seed: int) -> dict[str, object]:
-    """One scenario run with one seed on the MuJoCo humanoid, audited tick by tick."""
+def audit_run(name: str, seed: int, frames: Path | None = None) -> dict[str, object]:
+    """One scenario run with one seed on the MuJoCo humanoid, audited tick by tick.
+
+    Args:
+        name: Shipped scenario.
+        seed: Seed of the run.
+        frames: Optional folder: the run's log is written there as ``NAME-sSEED.parquet``.
+    """
     from cocarry.scenario import load_scenario
     from cocarry.simulation.mujoco import MujocoSimulator
 
@@ -87,6 +94,9 @@ def audit_run(name: str, seed: int) -> dict[str, object]:
         q_prev = q.copy()
     cpu = time.process_time() - cpu_loop
     frame = sim.frame()
+    if frames is not None:
+        frames.mkdir(parents=True, exist_ok=True)
+        frame.to_parquet(frames / f"{name}-s{seed}.parquet")
     gap = np.hypot(frame["X_x"] - frame["hands_x"], frame["X_y"] - frame["hands_y"])
     out: dict[str, object] = {
         "scenario": name,
@@ -148,11 +158,12 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     parser.add_argument("--scenarios", default=",".join(SCENARIOS))
     parser.add_argument("--jobs", type=int, default=1, help="parallel processes")
     parser.add_argument("--out", type=Path, default=None, help="also append JSON lines here")
+    parser.add_argument("--frames", type=Path, default=None, help="write each run's log here")
     args = parser.parse_args(argv)
     runs = [(n, s) for n in args.scenarios.split(",") for s in parse_seeds(args.seeds)]
     results: list[dict[str, object]] = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(audit_run, n, s) for n, s in runs]
+        futures = [pool.submit(audit_run, n, s, args.frames) for n, s in runs]
         for future in futures:
             result = future.result()
             results.append(result)
@@ -164,8 +175,10 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     falls = [r for r in results if r["failure"] is not None]
     gaps = [r for r in results if float(str(r["max_gap_m"])) >= 0.1]
     moving = [r for r in results if r["failure"] is None and not r["standing_at_end"]]
+    hits = [r for r in results if int(str(r["collisions"])) > 0]
     print(
         f"runs {len(results)}, failures {len(falls)}, gaps >= 0.1 m {len(gaps)}, "
+        f"runs with a collision {len(hits)}, "
         f"not standing at the end (no failure) {len(moving)}, "
         f"max gap {max(float(str(r['max_gap_m'])) for r in results):.3f} m, "
         f"max joint speed / limit {max(float(str(r['max_qvel_ratio'])) for r in results):.2f} "

@@ -200,6 +200,21 @@ def test_short_walk_with_the_table_succeeds() -> None:
     frame = sim.frame()
     assert sim.failure is None
     assert frame["hands_x"].iloc[-1] > 0.8
+    # the planner's cues were held over the robot's own footfalls, and only then
+    hold = sim.cue_hold
+    assert hold is not None and sim.controller.cue_filter is hold
+    assert sim.walking.touchdowns >= 4
+    assert hold.held_ticks >= 2 * hold.hold_ticks
+    assert hold.held_ticks < 0.6 * sim.step_index
+
+
+def test_the_touchdown_cue_hold_can_be_switched_off() -> None:
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+
+    off = MujocoSimulatorParameters.from_dict({"touchdown_cue_hold_s": None})
+    sim = MujocoSimulator(short("straight_walk", 0.1), parameters=off)
+    assert sim.cue_hold is None
+    assert sim.controller.cue_filter is None
 
 
 @pytest.mark.skipif(
@@ -221,19 +236,10 @@ def test_render_a_few_frames(tmp_path) -> None:
 # slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
 # benchmarks/audit_mujoco.py
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
-# Known failures of the supervised humanoid with soles that grip in turns (issue 11, second
-# pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
+# Known failures of the supervised humanoid with the cues held over footfalls (issue 11,
+# third pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
 # (benchmarks/audit_mujoco.py) has the rest.
-KNOWN_FAILURES = {
-    ("straight_walk", 0): "still stepping in the final stop: the follower reads walk cues in "
-    "the forces of the robot's own steps, so Xd keeps moving",
-    ("two_doors", 0): "1 wall collision (the table touches a door's wall)",
-    ("two_doors", 1): "1 wall collision (the table touches a door's wall)",
-    ("stop_and_go", 0): "seed 5: hands-to-X gap 0.106 m",
-    ("stop_and_go", 1): "seed 6: the table is dropped at 26.7 s, after the goal",
-    ("walk_turn", 0): "seed 4: hands-to-X gap 0.17 m in the walking turn",
-    ("walk_turn", 1): "seed 5: the robot falls at 14.4 s in the walking turn",
-}
+KNOWN_FAILURES: dict[tuple[str, int], str] = {}
 
 
 @pytest.mark.parametrize(

@@ -1,4 +1,4 @@
-"""The humanoid's body regulator stands still when the hands rest (issue 11, item 4)."""
+"""The wider rest of the body regulator for the humanoid (issue 11, item 4; opt-in)."""
 
 from __future__ import annotations
 
@@ -17,9 +17,12 @@ from cocarry.walking import (
 REG = talos_regulator_parameters()
 
 
-def test_the_humanoid_uses_its_standing_regulator_and_the_generic_default_is_unchanged() -> None:
-    assert MujocoSimulatorParameters().regulator == REG
+def test_the_wider_rest_is_opt_in_and_the_generic_default_is_unchanged() -> None:
     generic = BodyFollowsHandsParameters()
+    assert MujocoSimulatorParameters().regulator == generic
+    assert MujocoSimulatorParameters.from_dict({"regulator": {"rest_after_s": 0.4}}).regulator == (
+        BodyFollowsHandsParameters(rest_after_s=0.4)
+    )
     assert generic.rest_after_s == 0.0
     assert generic.resume_feedforward_m_s == 0.0
     assert REG.rest_velocity > generic.rest_velocity

@@ -411,7 +411,14 @@ def talos_walking_parameters() -> WalkingParameters:
 
 
 def talos_regulator_parameters() -> BodyFollowsHandsParameters:
-    """The body regulator of the humanoid: it stands still when the hands rest (issue 11).
+    """A wider rest of the body regulator for the humanoid (issue 11); not the default.
+
+    Measured over 8 seeds x 6 scenarios with the touchdown cue hold: the robot stood at the
+    end of 36 of 46 runs, but stop_and_go seeds 2 and 4 fell (the partner starts walking
+    backward while the legs rest: the hysteresis waits for a 7 cm error, the backward walk
+    is at the generator's 0.3 m/s limit and the lag is never made up) and the fault test's
+    hands exceeded the speed limit (0.75 m/s); the default (the generator's regulator) with
+    the hold passes both (docs/mujoco.md).
 
     The generator's defaults rest below 1 cm/s and resume above 2 cm/s or as soon as the
     hands' feed-forward leaves its dead-zone. On TALOS a stopped robot then never stood: an
@@ -445,9 +452,11 @@ class MujocoSimulatorParameters(Parameters):
         talos_walking_parameters(), "-", "Walking pattern generator (CoM height set at run time)"
     )
     regulator: BodyFollowsHandsParameters = param(
-        talos_regulator_parameters(),
+        BodyFollowsHandsParameters(),
         "-",
-        "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
+        "Body-follows-hands regulator (hands offset set at run time from the keyframe); "
+        "``talos_regulator_parameters()`` is a wider rest (measured: more standing at rest, "
+        "but falls when the partner pushes from rest, docs/mujoco.md)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
     supervised: bool = param(

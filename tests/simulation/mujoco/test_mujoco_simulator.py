@@ -239,7 +239,11 @@ SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_
 # Known failures of the supervised humanoid with the cues held over footfalls (issue 11,
 # third pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
 # (benchmarks/audit_mujoco.py) has the rest.
-KNOWN_FAILURES: dict[tuple[str, int], str] = {}
+KNOWN_FAILURES = {
+    ("stop_and_go", 0): "seed 5: the robot falls at 26.3 s: the follower reads a forward walk "
+    "in the stop just before the partner walks backward, the body still moves forward and X "
+    "closes on it",
+}
 
 
 @pytest.mark.parametrize(

@@ -410,6 +410,35 @@ def talos_walking_parameters() -> WalkingParameters:
     )
 
 
+def talos_regulator_parameters() -> BodyFollowsHandsParameters:
+    """A wider rest of the body regulator for the humanoid (issue 11); not the default.
+
+    Measured over 8 seeds x 6 scenarios with the touchdown cue hold: the robot stood at the
+    end of 36 of 46 runs, but stop_and_go seeds 2 and 4 fell (the partner starts walking
+    backward while the legs rest: the hysteresis waits for a 7 cm error, the backward walk
+    is at the generator's 0.3 m/s limit and the lag is never made up) and the fault test's
+    hands exceeded the speed limit (0.75 m/s); the default (the generator's regulator) with
+    the hold passes both (docs/mujoco.md).
+
+    The generator's defaults rest below 1 cm/s and resume above 2 cm/s or as soon as the
+    hands' feed-forward leaves its dead-zone. On TALOS a stopped robot then never stood: an
+    error of 3 cm behind X kept a 2 cm/s reference (the hands creep to their equilibrium
+    with the partner), each step's jerk on the wrists moved X and Xd by a few cm, which
+    restarted the legs (5 of 45 runs stood at the end, measured). Here the robot rests once
+    its reference has stayed below 5 cm/s for 0.4 s (a frontal error within 4.5 cm) and
+    resumes above 10 cm/s, or once the hands' planned velocity exceeds 0.1 m/s or 0.1 rad/s:
+    a partner walking off gives that within a few tenths of a second; the arms take the few
+    centimetres meanwhile.
+    """
+    return BodyFollowsHandsParameters(
+        rest_velocity=0.05,
+        resume_velocity=0.1,
+        resume_feedforward_m_s=0.1,
+        resume_feedforward_rad_s=0.1,
+        rest_after_s=0.4,
+    )
+
+
 @dataclass(frozen=True)
 class MujocoSimulatorParameters(Parameters):
     """The MuJoCo backend of a scenario run: host, walking, balance and failure checks."""
@@ -425,7 +454,9 @@ class MujocoSimulatorParameters(Parameters):
     regulator: BodyFollowsHandsParameters = param(
         BodyFollowsHandsParameters(),
         "-",
-        "Body-follows-hands regulator (hands offset set at run time from the keyframe)",
+        "Body-follows-hands regulator (hands offset set at run time from the keyframe); "
+        "``talos_regulator_parameters()`` is a wider rest (measured: more standing at rest, "
+        "but falls when the partner pushes from rest, docs/mujoco.md)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
     supervised: bool = param(
@@ -485,6 +516,15 @@ class MujocoSimulatorParameters(Parameters):
         "Time constant over which a touchdown's re-anchoring of the IK's frame is blended out "
         "of the hands' target (ReanchorBlend); None: at once (the IK then jerked the arms and "
         "torso by up to 0.2 rad in one tick at touchdowns, measured)",
+        gt=0.0,
+    )
+    touchdown_cue_hold_s: float | None = param(
+        0.25,
+        "s",
+        "After each touchdown (a sole's force sensor starts reading a load) the planner reads "
+        "the wrench and dX from before it for this long (TouchdownCueHold; the law keeps the "
+        "raw F): a heel strike jerked the wrists by up to 68 N in 0.15 s and the follower "
+        "took a walk for a stop (measured); None: off",
         gt=0.0,
     )
     fall_pelvis_height_m: float = param(

@@ -36,7 +36,6 @@ import multiprocessing
 import os
 import pickle
 import queue
-import shutil
 import signal
 import threading
 import time
@@ -45,14 +44,13 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any
 
-from cocarry.analysis.log_parts import PARTS, join_parts, rows_to_frame, write_part
+from cocarry.analysis.log_parts import PARTS
+from cocarry.web.run_log_files import EVENTS, RunLogFiles
 
 logger = logging.getLogger(__name__)
 
 #: The log writer's niceness (at least: the server's own if higher).
 WRITER_NICENESS = 10
-
-EVENTS = "events.jsonl"
 
 Message = tuple[Any, ...]
 
@@ -217,39 +215,20 @@ class LogWriterProcess:
             done.set()
 
 
-class _ChildLog:
+class _ChildLog(RunLogFiles):
     """One run's log, in the child."""
 
     def __init__(self, folder: Path, metadata: Mapping[str, Any]) -> None:
-        self.folder = folder
-        self.metadata = dict(metadata)
-        self.parts = 0
-        self.events_written = 0
+        super().__init__(folder, metadata)
         self.failed: str | None = None
         #: Simulation time of the last row received [s] (the time of a ``log_failed`` event).
         self.time_s = 0.0
-        self.events = (folder / EVENTS).open("a", encoding="utf-8")
 
     def rows(self, blobs: list[bytes]) -> None:
         if self.failed is None and blobs:
             rows = [pickle.loads(blob) for blob in blobs]
             self.time_s = float(rows[-1].get("t", self.time_s))
-            write_part(self.folder, self.parts, rows_to_frame(rows), self.metadata)
-            self.parts += 1
-
-    def event(self, line: str) -> None:
-        self.events.write(line)
-        self.events.flush()
-        os.fsync(self.events.fileno())
-        self.events_written += 1
-
-    def close(self) -> bool:
-        self.events.close()
-        joined = join_parts(self.folder) is not None
-        if not joined and self.events_written == 0:
-            # Nothing happened (e.g. the server could not bind its port): no empty run folder.
-            shutil.rmtree(self.folder, ignore_errors=True)
-        return joined
+            self.write_rows(rows)
 
 
 def run_log_writer(commands: Connection, replies: Connection, niceness: int) -> None:
@@ -277,16 +256,16 @@ def run_log_writer(commands: Connection, replies: Connection, niceness: int) -> 
             elif kind == "rows":
                 logs[folder].rows(message[2])
             elif kind == "event":
-                logs[folder].event(message[2])
+                logs[folder].write_event(message[2])
             elif kind == "close":
                 log = logs.pop(folder)
-                replies.send(("closed", folder, log.close()))
+                replies.send(("closed", folder, log.finish()))
         except Exception as exc:  # a write failed: that run's log stops, the others go on
             _report_failure(logs.get(folder), folder, exc, replies)
             if kind == "close":
                 replies.send(("closed", folder, False))
     for log in logs.values():
-        log.events.close()
+        log.close_events()
     # Everything is on disk: the interpreter's teardown (freeing pandas' modules) is skipped,
     # a second of CPU at this priority on a loaded machine.
     os._exit(0)
@@ -302,7 +281,7 @@ def _report_failure(
     log.failed = reason
     record = {"t": log.time_s, "event": "log_failed", "detail": reason, "wall_time": time.time()}
     with contextlib.suppress(Exception):  # the events file may be what cannot be written
-        log.event(json.dumps(record) + "\n")
+        log.write_event(json.dumps(record) + "\n")
 
 
 def _lower_priority(niceness: int) -> None:

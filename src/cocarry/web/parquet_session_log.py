@@ -7,15 +7,14 @@ import logging
 import multiprocessing
 import os
 import queue
-import shutil
 import threading
 import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cocarry.analysis.log_parts import LOG_NAME, PARTS, join_parts, rows_to_frame, write_part
-from cocarry.web.log_writer_process import EVENTS
+from cocarry.analysis.log_parts import LOG_NAME, PARTS, join_parts
+from cocarry.web.run_log_files import RunLogFiles, make_run_folder
 from cocarry.web.session_log import SessionLog
 
 #: How much lower than the server the child joining a closed log runs (POSIX niceness).
@@ -64,16 +63,12 @@ class ParquetSessionLog(SessionLog):
     ) -> None:
         self.join_in_subprocess = join_in_subprocess
         self.folder = Path(folder)
-        (self.folder / PARTS).mkdir(parents=True, exist_ok=True)
         self.metadata = dict(metadata)
-        (self.folder / "metadata.json").write_text(json.dumps(self.metadata))
+        make_run_folder(self.folder, self.metadata)
         self.chunk_rows = chunk_rows
         self._rows: list[Mapping[str, float | str]] = []
-        self._parts = next_part_index(self.folder) if resume else 0
         self._closed = False
-        events = self.folder / EVENTS
-        self._events_written = int(resume and events.exists() and events.stat().st_size > 0)
-        self._events = (self.folder / EVENTS).open("a", encoding="utf-8")
+        self._files = RunLogFiles(self.folder, self.metadata, resume)
         # Rows (a list: one part), event lines (a str) or None (the end), in order.
         self._queue: queue.Queue[list[Mapping[str, float | str]] | str | None] = queue.Queue()
         self._writer = threading.Thread(target=self._write_parts, daemon=True)
@@ -110,7 +105,6 @@ class ParquetSessionLog(SessionLog):
         # Written and flushed to disk by the writer thread: an fsync on a busy disk takes
         # milliseconds, which the live loop (the caller) cannot spare.
         self._queue.put(json.dumps(record) + "\n")
-        self._events_written += 1
 
     def drain(self) -> None:
         """Block until every chunk and event handed to the writer so far is on disk (the
@@ -126,23 +120,18 @@ class ParquetSessionLog(SessionLog):
             self._rows = []
         self._queue.put(None)
         self._writer.join()
-        self._events.close()
-        if self.join_in_subprocess:
-            child = multiprocessing.get_context("spawn").Process(
-                target=_join_at_low_priority, args=(self.folder,), name="join-session-log"
-            )
-            child.start()
-            child.join()
-            if child.exitcode == 0:
-                joined = (self.folder / LOG_NAME).exists()
-            else:
-                logger.warning("joining %s in a child process failed: joining here", self.folder)
-                joined = join_parts(self.folder) is not None
-        else:
-            joined = join_parts(self.folder) is not None
-        if not joined and self._events_written == 0:
-            # Nothing happened (e.g. the server could not bind its port): no empty run folder.
-            shutil.rmtree(self.folder, ignore_errors=True)
+        self._files.finish(self._join_in_child if self.join_in_subprocess else None)
+
+    def _join_in_child(self, folder: Path) -> bool:
+        child = multiprocessing.get_context("spawn").Process(
+            target=_join_at_low_priority, args=(folder,), name="join-session-log"
+        )
+        child.start()
+        child.join()
+        if child.exitcode == 0:
+            return (folder / LOG_NAME).exists()
+        logger.warning("joining %s in a child process failed: joining here", folder)
+        return join_parts(folder) is not None
 
     def _write_parts(self) -> None:
         while True:
@@ -151,12 +140,9 @@ class ParquetSessionLog(SessionLog):
                 if item is None:
                     return
                 if isinstance(item, str):
-                    self._events.write(item)
-                    self._events.flush()
-                    os.fsync(self._events.fileno())
+                    self._files.write_event(item)
                     continue
-                write_part(self.folder, self._parts, rows_to_frame(item), self.metadata)
-                self._parts += 1
+                self._files.write_rows(item)
             finally:
                 self._queue.task_done()
 
@@ -181,12 +167,6 @@ def live_metadata(scenario: str, mode: str, seed: int) -> dict[str, Any]:
         "backend": "live",
         "mode": mode,
     }
-
-
-def next_part_index(folder: Path) -> int:
-    """The index after the last part in ``folder/parts`` (0: none)."""
-    indices = [int(p.stem.split("-")[1]) for p in (Path(folder) / PARTS).glob("part-*.parquet")]
-    return max(indices, default=-1) + 1
 
 
 def _join_at_low_priority(folder: Path) -> None:

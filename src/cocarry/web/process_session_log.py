@@ -10,9 +10,9 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cocarry.analysis.log_parts import PARTS
 from cocarry.web.log_writer_process import LogWriterProcess
 from cocarry.web.parquet_session_log import ParquetSessionLog, live_metadata, new_run_folder
+from cocarry.web.run_log_files import make_run_folder
 from cocarry.web.session_log import SessionLog
 
 logger = logging.getLogger(__name__)
@@ -49,9 +49,8 @@ class ProcessSessionLog(SessionLog):
     ) -> None:
         self.writer = writer
         self.folder = Path(folder)
-        (self.folder / PARTS).mkdir(parents=True, exist_ok=True)
         self.metadata = dict(metadata)
-        (self.folder / "metadata.json").write_text(json.dumps(self.metadata))
+        make_run_folder(self.folder, self.metadata)
         self.chunk_rows = chunk_rows
         self._rows: list[bytes] = []
         self._time_s = 0.0

@@ -77,10 +77,8 @@ def build_intention(scenario: Scenario) -> IntentionScript:
     The script is immutable (read-only arrays), so the last few are kept and shared: a live
     Reset, which rebuilds the same scenario while the 200 Hz loop runs, then costs nothing.
     """
-    x, y, yaw = scenario.robot.initial_pose
-    return _intention_script(
-        scenario.intention, (x, y, scenario.table.height_m, yaw), scenario.control.period_s
-    )
+    x, y, z, yaw = (float(v) for v in initial_pose(scenario))
+    return _intention_script(scenario.intention, (x, y, z, yaw), scenario.control.period_s)
 
 
 @functools.lru_cache(maxsize=4)
@@ -94,29 +92,20 @@ def build_follower(scenario: Scenario, kind: str, intention: IntendedTrajectory 
     """The follower planner ``kind`` (one of FOLLOWERS)."""
     p = scenario.planner
     period = scenario.control.period_s
-    if kind == "proactive":
-        if p.rotation_centre.mode == "estimated":
-            return CentredProactiveFollower(
-                p.template,
-                p.proactive,
-                p.rotation_centre,
-                period,
-                name="proactive",
-                lever_m=scenario.table.length_m,
-                intention=p.adaptive.estimator,
-            )
-        return ProactiveFollower(p.template, p.proactive, period)
-    if kind == "centred":
-        # The proactive follower turning about the estimated centre, whatever the mode says.
-        centre = dataclasses.replace(p.rotation_centre, mode="estimated")
+    if kind == "centred" or (kind == "proactive" and p.rotation_centre.mode == "estimated"):
+        # The proactive follower turning about the estimated centre: `centred` whatever the
+        # mode says; `proactive` (so named) when the scenario asks for an estimated centre.
         return CentredProactiveFollower(
             p.template,
             p.proactive,
-            centre,
+            dataclasses.replace(p.rotation_centre, mode="estimated"),
             period,
+            name=kind,
             lever_m=scenario.table.length_m,
             intention=p.adaptive.estimator,
         )
+    if kind == "proactive":
+        return ProactiveFollower(p.template, p.proactive, period)
     if kind == "passive":
         return PassiveFollower()
     if kind in ("adaptive", "learned"):

@@ -80,7 +80,8 @@ def _check_number(key: str, value: Any, meta: Mapping[str, Any], kind: str, sour
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise InvalidParameter(key, value, _describe(meta, kind), source)
     if not math.isfinite(value):
-        raise InvalidParameter(key, value, _describe(meta, "a finite " + kind), source)
+        noun = kind.removeprefix("an ").removeprefix("a ")
+        raise InvalidParameter(key, value, _describe(meta, "a finite " + noun), source)
     checks = (
         ("gt", lambda v, b: v > b),
         ("ge", lambda v, b: v >= b),

@@ -211,3 +211,20 @@ def test_bad_flags_are_clear_errors(population: Path, tmp_path: Path) -> None:
     with pytest.raises(CocarryError, match="--workers"):
         evaluate(_config(tmp_path / "c", population, workers=0))
     assert os.environ.get("RAY_ADDRESS") is None
+
+
+def test_an_out_that_is_not_an_evaluation_folder_is_refused(
+    population: Path, tmp_path: Path
+) -> None:
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("mine\n")
+    with pytest.raises(CocarryError, match="existing file, not a folder"):
+        evaluate(_config(a_file, population))
+    assert a_file.read_text() == "mine\n"
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "data.csv").write_text("1,2\n")
+    for resume in (False, True):
+        with pytest.raises(CocarryError, match="holds other files"):
+            evaluate(_config(other, population, resume=resume))
+    assert sorted(p.name for p in other.iterdir()) == ["data.csv"]

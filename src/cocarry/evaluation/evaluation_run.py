@@ -100,8 +100,9 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
     """Run the evaluation of ``config`` and write its folder (see the module docstring).
 
     Raises:
-        CocarryError: Bad flags, a folder holding another evaluation, or (``resume``) a
-            folder whose population, split, seed or backend differ from ``config``'s.
+        CocarryError: Bad flags, ``out`` a file or a folder holding other files, a folder
+            holding another evaluation, or (``resume``) a folder whose population, split,
+            seed or backend differ from ``config``'s.
     """
     if config.split not in SPLITS:
         raise CocarryError(f"--split {config.split!r}: one of {', '.join(SPLITS)}")
@@ -109,9 +110,16 @@ def evaluate(config: EvaluationConfig) -> EvaluationResult:
         raise CocarryError(f"--episodes must be >= 1, got {config.episodes}")
     followers = check_followers(config.followers)
     population = load_population(config.population_file)
+    if config.out.exists() and not config.out.is_dir():
+        raise CocarryError(f"--out {config.out} is an existing file, not a folder: give a folder")
     store = ResultStore(config.out)
     key = _manifest_key(config, population.to_dict())
     manifest = store.read_manifest()
+    if manifest is None and not store.rows() and config.out.is_dir() and any(config.out.iterdir()):
+        raise CocarryError(
+            f"--out {config.out} holds other files, not an evaluation: choose an empty or new "
+            "folder (an evaluation's folder holds only its own files)"
+        )
     if manifest is not None or store.rows():
         if not config.resume:
             raise CocarryError(

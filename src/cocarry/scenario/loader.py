@@ -37,6 +37,8 @@ def scenario_path(name_or_path: str | Path) -> Path:
     """Resolve a shipped scenario name or a file path."""
     path = Path(name_or_path)
     if path.suffix == ".toml" or path.exists():
+        if path.is_dir():
+            raise ScenarioError(f"{path}: a folder, not a scenario file (a TOML file or a name)")
         if not path.is_file():
             raise ScenarioError(f"{path}: no such scenario file")
         return path

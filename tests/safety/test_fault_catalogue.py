@@ -286,7 +286,9 @@ def test_the_shipped_fault_scenario_exercises_every_kind_within_the_limits(tmp_p
     from cocarry.scenario.fault import FAULT_KINDS
 
     scenario = load_scenario("faults")
-    assert {f.kind for f in scenario.faults} == set(FAULT_KINDS)
+    # A slow drift has its own scenario (it lasts to the end of a run: sensor_drift).
+    drift = load_scenario("sensor_drift")
+    assert {f.kind for f in scenario.faults} | {f.kind for f in drift.faults} == set(FAULT_KINDS)
     result = simulate(scenario)
     frame = result.frame
     _check_limits(frame, scenario)

@@ -88,6 +88,20 @@ NUMERIC_COLUMNS: tuple[Column, ...] = (
     Column("input_lost", "-", "1 while the robot leads and its input device is lost"),
     Column("engage_fade", "-", "weight of the engagement force still faded out (1 -> 0)"),
     Column("reach", "m", "horizontal distance from the CoM to X (NaN without legs)"),
+    # The cross-check of the wrist force with a second estimate (docs/safety.md): NaN where
+    # the host gives none (the dyad, the live app).
+    Column("sensor_drift", "N", "wrist force drift subtracted (0: none)"),
+    Column(
+        "drift_residual",
+        "N",
+        "low-passed difference between the wrist force and the second estimate",
+    ),
+    Column(
+        "second_force_x",
+        "N",
+        "second estimate of the robot's horizontal force on the object, x (the soles, Newton)",
+    ),
+    Column("second_force_y", "N", "the same, y"),
 )
 
 # The robot's legs (issue 3): hosts whose robot does not walk leave them NaN / "none".

@@ -177,6 +177,45 @@ class SafetyParameters(Parameters):
         gt=0.0,
         le=60.0,
     )
+    drift_check: bool = param(
+        True,
+        "-",
+        "cross-check the wrist force against a second estimate where the host gives one (the "
+        "humanoid's soles): a slow drift of the sensor is detected and subtracted",
+    )
+    drift_filter_s: float = param(
+        2.0,
+        "s",
+        "time constant of each of the two low-pass stages of the cross-check's residual",
+        gt=0.0,
+        le=60.0,
+    )
+    drift_threshold_n: float = param(
+        6.0,
+        "N",
+        "a low-passed residual between the wrist force and the second estimate beyond this "
+        "is a drift of the wrist sensor (without a fault: 2.95 at most, humanoid, six shipped "
+        "scenarios x three seeds)",
+        gt=0.0,
+        le=500.0,
+    )
+    drift_release_n: float = param(
+        4.0,
+        "N",
+        "a detected drift is over once the residual is back under this (above the no-fault "
+        "residual's 2.95)",
+        gt=0.0,
+    )
+    drift_ramp_s: float = param(
+        1.0, "s", "a detected drift's correction is faded in over this time", gt=0.0, le=10.0
+    )
+    drift_max_n: float = param(
+        50.0,
+        "N",
+        "a drift beyond this: the wrist sensor is not trusted at all (hands held)",
+        gt=0.0,
+        le=1000.0,
+    )
     event_release_s: float = param(
         0.5, "s", "an intervention is logged as ended after this long inactive", ge=0.0, le=10.0
     )
@@ -185,6 +224,16 @@ class SafetyParameters(Parameters):
         if self.reach_max_m <= self.reach_free_m:
             raise InvalidParameter(
                 "reach_max_m", self.reach_max_m, f"> reach_free_m = {self.reach_free_m}"
+            )
+        if self.drift_release_n >= self.drift_threshold_n:
+            raise InvalidParameter(
+                "drift_release_n",
+                self.drift_release_n,
+                f"< drift_threshold_n = {self.drift_threshold_n}",
+            )
+        if self.drift_max_n <= self.drift_threshold_n:
+            raise InvalidParameter(
+                "drift_max_n", self.drift_max_n, f"> drift_threshold_n = {self.drift_threshold_n}"
             )
         if self.force_release_n >= self.force_limit_n:
             raise InvalidParameter(

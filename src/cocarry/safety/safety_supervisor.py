@@ -33,6 +33,7 @@ from cocarry.safety.motion_limiter import MotionLimiter
 from cocarry.safety.safety_mode import SafetyMode
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.safety.sensor_monitor import SensorCheck, SensorMonitor
+from cocarry.safety.wrench_crosscheck import WrenchCrossCheck
 from cocarry.walking.walking_parameters import WalkingParameters
 
 Vector = NDArray[np.float64]
@@ -56,6 +57,11 @@ SAFETY_SIGNALS = (
     "input_lost",
     "engage_fade",
     "reach",
+    # The cross-check with a second estimate (WrenchCrossCheck): NaN where the host has none.
+    "sensor_drift",
+    "drift_residual",
+    "second_force_x",
+    "second_force_y",
 )
 # The bias column holds the compensated bias [N], not a 0/1 flag.
 _BIAS = SAFETY_SIGNALS.index("sensor_bias")
@@ -71,6 +77,7 @@ _FLAGS = {
     "sensor_dropout": "no force data (zeros): bridged, then hands held",
     "sensor_spike": "force step beyond any interaction: compensated while judged",
     "sensor_bias": "force bias step compensated",
+    "sensor_drift": "wrist force drift (against the second estimate) subtracted",
     "sensor_bad_tare": "start-up offset beyond the limit: never engaging",
     "partner_released": "the partner let go: hands held",
     "walking_failure": "the legs failed: safe stop, hands within reach",
@@ -101,6 +108,10 @@ class SafetySupervisor:
         self.params = p = params
         self.period_s = period_s
         self.sensor = SensorMonitor(params, period_s, sensor_cutoff_hz)
+        # Runs only where the host gives a second estimate (LegsStatus.hands_force_xy).
+        self.crosscheck = (
+            WrenchCrossCheck(params, period_s, self.sensor.alpha) if p.drift_check else None
+        )
         self.motion = MotionLimiter(params, period_s)
         m = p.walking_margin
         if walking is not None:
@@ -140,6 +151,9 @@ class SafetySupervisor:
         """Check the reading (see :class:`SensorMonitor`); log its faults."""
         check = self.sensor.check(time_s, raw, taring)
         self._check = check
+        cross = self.crosscheck
+        if cross is not None and cross.detected:
+            self._apply_drift(check, cross)
         if self._sensor_quiet and check.valid and not check.spike and check.bias_n == 0.0:
             # The usual tick: nothing flagged now, no sensor episode open (every flag is
             # already inactive), so there is nothing to update.
@@ -153,6 +167,31 @@ class SafetySupervisor:
         f["sensor_bad_tare"].update(time_s, check.bad_tare, self._tare_text)
         self._sensor_quiet = not any(flag.episode for flag in self._sensor_flags)
         return check
+
+    def _apply_drift(self, check: SensorCheck, cross: WrenchCrossCheck) -> None:
+        """Subtract the drift the cross-check found (a new array: the monitor keeps its own)."""
+        cx, cy = cross.correction
+        force = check.force.copy()
+        force[0] -= cx
+        force[1] -= cy
+        check.force = force
+        if cross.unusable:
+            check.valid = False
+
+    def _cross_check(
+        self,
+        time_s: float,
+        check: SensorCheck,
+        cross: WrenchCrossCheck,
+        second: tuple[float, float],
+    ) -> None:
+        """Feed the cross-check this tick's reading (without its own correction)."""
+        applied = cross.correction if cross.detected else (0.0, 0.0)
+        f0, f1 = check.force.tolist()[:2]
+        cross.step(time_s, (f0 + applied[0], f1 + applied[1]), second)
+        self.flags["sensor_drift"].update(
+            time_s, cross.detected, "{:.1f} N", math.hypot(*cross.correction)
+        )
 
     def _tare_detail(self) -> str:
         return f"tare {self.sensor.tare.tolist()}"
@@ -195,6 +234,14 @@ class SafetySupervisor:
     ) -> bool:
         """Choose this tick's mode; True when the planners must restart from X (re-engaging)."""
         p = self.params
+        cross = self.crosscheck
+        if (
+            cross is not None
+            and legs is not None
+            and legs.hands_force_xy is not None
+            and (check.valid or cross.unusable)  # not a reading the monitor bridged
+        ):
+            self._cross_check(time_s, check, cross, legs.hands_force_xy)
         f0, f1, f2, f3 = check.force.tolist()
         horizontal = math.hypot(f0, f1)
         if self._over_force:
@@ -311,4 +358,12 @@ class SafetySupervisor:
         values[_BIAS] = check.bias_n if check is not None else 0.0
         values.append(self._fade)
         values.append(self.motion.reach_m)
+        cross = self.crosscheck
+        if cross is None or not cross.available:
+            values += _NO_CROSSCHECK
+        else:
+            values += (cross.correction_n, cross.residual_n, *cross.second_xy)
         return values
+
+
+_NO_CROSSCHECK = (math.nan, math.nan, math.nan, math.nan)

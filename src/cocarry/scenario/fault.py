@@ -13,6 +13,7 @@ FAULT_KINDS: dict[str, str | None] = {
     "force_dropout": None,
     "force_spike": "N",
     "force_bias": "N",
+    "force_drift": "N",
     "force_stuck": None,
     "walking_solver_failure": None,
     "partner_freeze": None,
@@ -29,19 +30,27 @@ class Fault(Parameters):
 
     Kinds: ``force_nan`` (NaN enters the sensor, inside its filter), ``force_dropout`` (the
     sensor reads zero), ``force_spike`` and ``force_bias`` (``value`` [N] added on ``axis``
-    before the sensor's filter), ``force_stuck`` (the reading freezes at its last value),
-    ``walking_solver_failure`` (every walking QP solve fails), ``partner_freeze`` (the partner
-    stops and holds the table where it is), ``partner_release`` (the partner lets go),
-    ``input_loss`` (the leader's device is lost).
+    before the sensor's filter), ``force_drift`` (the sensor's offset on ``axis`` grows
+    linearly from 0 at ``start_s`` to ``value`` [N] at ``start_s + duration_s`` and then stays
+    there: a drifted offset does not return by itself), ``force_stuck`` (the reading freezes
+    at its last value), ``walking_solver_failure`` (every walking QP solve fails),
+    ``partner_freeze`` (the partner stops and holds the table where it is),
+    ``partner_release`` (the partner lets go), ``input_loss`` (the leader's device is lost).
     """
 
     kind: str = param("force_nan", "-", "what fails", choices=list(FAULT_KINDS))
     start_s: float = param(5.0, "s", "when it starts", ge=0.0, le=3600.0)
     duration_s: float = param(0.1, "s", "how long it lasts", gt=0.0, le=3600.0)
     value: float | None = param(
-        None, "N", "size of a force_spike or force_bias", ge=-1000.0, le=1000.0
+        None,
+        "N",
+        "size of a force_spike or force_bias; the offset a force_drift reaches at its end",
+        ge=-1000.0,
+        le=1000.0,
     )
-    axis: str = param("x", "-", "component of a force_spike or force_bias", choices=FAULT_AXES)
+    axis: str = param(
+        "x", "-", "component of a force_spike, force_bias or force_drift", choices=FAULT_AXES
+    )
 
     def validate(self) -> None:
         unit = FAULT_KINDS[self.kind]
@@ -56,3 +65,9 @@ class Fault(Parameters):
 
     def active(self, time_s: float) -> bool:
         return self.start_s <= time_s < self.end_s
+
+    def drift_n(self, time_s: float) -> float:
+        """A ``force_drift``'s offset at ``time_s`` [N]: 0 before, a ramp, then ``value``."""
+        if self.value is None or time_s < self.start_s:
+            return 0.0
+        return self.value * min(1.0, (time_s - self.start_s) / self.duration_s)

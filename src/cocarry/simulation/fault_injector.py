@@ -4,7 +4,7 @@ Every host (the dyad simulator, the MuJoCo humanoid) calls the same few hooks at
 places of its tick, so a fault means the same on both backends:
 
 - :meth:`raw_wrench`: the wrench entering the force sensor (before its filter): NaN, spike,
-  bias;
+  bias, drift;
 - :meth:`reading`: what the sensor delivers to the controller: dropout (zeros), stuck;
 - :meth:`walking_fails`: every walking solve fails now;
 - :meth:`partner_state`: the partner freezes (holds the table where it is) or lets go;
@@ -63,6 +63,14 @@ class FaultInjector:
                         value,
                         fault.duration_s,
                     )
+                elif fault.kind == "force_drift":
+                    log.warning(
+                        "t=%.3f s: injected fault force_drift stops growing; the offset stays "
+                        "at %g N on %s",
+                        time_s,
+                        fault.value,
+                        fault.axis,
+                    )
                 else:
                     log.warning("t=%.3f s: injected fault %s ends", time_s, fault.kind)
 
@@ -70,9 +78,13 @@ class FaultInjector:
         return [f for f in self.faults if f.kind == kind and f.active(time_s)]
 
     def raw_wrench(self, time_s: float, wrench: Sequence[float] | Vector) -> list[float]:
-        """The wrench (fx, fy, fz, tau_z) that enters the sensor, with NaN, spikes and bias."""
+        """The wrench (fx, fy, fz, tau_z) that enters the sensor, with NaN, spikes, bias, drift."""
         out = [float(v) for v in wrench]
         for fault in self.faults:
+            if fault.kind == "force_drift":
+                # A drifted offset stays once the drift is over (Fault.drift_n).
+                out[FAULT_AXES.index(fault.axis)] += fault.drift_n(time_s)
+                continue
             if not fault.active(time_s):
                 continue
             if fault.kind == "force_nan":

@@ -27,6 +27,7 @@ from cocarry.safety.legs_status import LegsStatus
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
+from cocarry.sensing.hands_force_from_soles import HandsForceFromSoles
 from cocarry.sensing.touchdown_cue_hold import TouchdownCueHold
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.fault_injector import FaultInjector
@@ -290,6 +291,12 @@ class MujocoSimulator(SimulationHost):
         )
         self._pelvis = host.scene.body_id("base_link")
         self._table = host.scene.body_id("table")
+        # The second estimate of the hands' force for the supervisor's cross-check (issue 12):
+        # the soles' sensors and the robot's own motion, by Newton for the whole robot.
+        self.hands_from_soles = HandsForceFromSoles(
+            float(host.model.body_subtreemass[self._pelvis]), self.period_s
+        )
+        self._second_force: tuple[float, float] | None = None
 
         self.recorder = RunRecorder(NUMERIC_NAMES + PARTNER_HOLD_NAMES)
         self.monitor = RunMonitor(scenario, self.recorder)
@@ -464,7 +471,7 @@ class MujocoSimulator(SimulationHost):
                 self.joystick = faults.joystick(t, self.joystick)
         com = self.walking_state.com_position
         failed = self._walking_broken or self.walking_state.safe_stop
-        legs = LegsStatus((float(com[0]), float(com[1])), failed)
+        legs = LegsStatus((float(com[0]), float(com[1])), failed, self._second_force)
         out = self.controller.step(t, force, self.joystick, legs)
         lap("controller")
         self._walk(out.position, out.desired.velocity)
@@ -488,6 +495,7 @@ class MujocoSimulator(SimulationHost):
         assert host.last_wrench is not None  # set by every host step
         self._detect_touchdowns()
         self.true_wrench = host.last_wrench.planar()
+        self._second_force = self._hands_force_from_soles()
         self.sensor.push(faults.raw_wrench(t, self.true_wrench) if faults else self.true_wrench)
         applied = host.partner.last_wrench_joint
         self.applied_partner_wrench = applied[:4].copy()
@@ -534,6 +542,18 @@ class MujocoSimulator(SimulationHost):
         lap("other")
         for name, value in marks.items():
             self.timings_s[name] += value
+
+    def _hands_force_from_soles(self) -> tuple[float, float] | None:
+        # the tick's mean sole readings, and the CoM's velocity from the robot's kinematics
+        host = self.host
+        soles = host.last_sole_wrenches
+        if not soles:
+            return None
+        fx = sum(float(w.force_world[0]) for w in soles.values())
+        fy = sum(float(w.force_world[1]) for w in soles.values())
+        mujoco.mj_subtreeVel(host.model, host.data)
+        velocity = host.data.subtree_linvel[self._pelvis]
+        return self.hands_from_soles.step((fx, fy), (float(velocity[0]), float(velocity[1])))
 
     def _detect_touchdowns(self) -> None:
         # a sole that starts carrying a load: the robot's own footfall (its sole sensors)

@@ -10,16 +10,17 @@ after the law engages): its largest value and percentiles. The thresholds of
 ``--save DIR`` each run's residual columns are written there (``NAME-seedN.parquet``).
 
 ``drift``: one scenario with a slow drift of the wrist sensor (``force_drift``), with the
-cross-check on (the default) and off: the detection delay, the drift subtracted at the end,
-the hands' largest speed, the robot's largest true force, the share of the run at the force
-limit, the outcome.
+cross-check on (the default) and off, and the same run without the fault: the detection
+delay, the drift subtracted at the end, the hands' speeds after the drift's start, the
+robot's and the partner's largest true forces (1 s means) and the robot's mean force on x
+once the drift is complete, the share of the run at the force limit, the outcome.
 
 Run with::
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/bench_drift_crosscheck.py \
         residuals [--scenarios straight_walk,...] [--seeds 0-2] [--jobs 2] [--save DIR]
     MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/bench_drift_crosscheck.py \
-        drift [--scenario straight_walk] [--seeds 1] [--value 30] [--start 6] [--duration 20]
+        drift [--scenario sensor_drift] [--seeds 0-2] [--value 30] [--start 6] [--duration 20]
 """
 
 from __future__ import annotations
@@ -77,41 +78,53 @@ def residual_run(name: str, seed: int, save: str | None) -> dict[str, object]:
     }
 
 
-def drift_run(name: str, seed: int, fault: Fault, check: bool) -> dict[str, object]:
+def _smooth(values: np.ndarray, ticks: int) -> np.ndarray:
+    """A moving mean over ``ticks`` (the footfalls' per-tick transients averaged out)."""
+    return np.convolve(values, np.ones(ticks) / ticks, mode="valid")
+
+
+def drift_run(name: str, seed: int, fault: Fault | None, check: bool) -> dict[str, object]:
+    """One run: ``fault`` (None: the same run without a fault) with the check on or off."""
     scenario = load_scenario(name)
     safety = dataclasses.replace(scenario.safety, drift_check=check)
-    scenario = dataclasses.replace(scenario, faults=(fault,), safety=safety)
+    faults = (fault,) if fault is not None else ()
+    scenario = dataclasses.replace(scenario, faults=faults, safety=safety)
     result = simulate(scenario, seed=seed, backend="mujoco")
     f = result.frame
     dt = scenario.control.period_s
-    after = f[f.t >= fault.start_s]
-    detected = f[(f.sensor_drift > 0) & (f.t >= fault.start_s)] if check else f.iloc[0:0]
-    delay = float(detected.t.iloc[0] - fault.start_s) if len(detected) else float("nan")
-    bias_at = fault.drift_n(float(detected.t.iloc[0])) if len(detected) else float("nan")
+    start_s = fault.start_s if fault is not None else 6.0
+    end_s = fault.end_s if fault is not None else 26.0
+    detected = f[(f.sensor_drift > 0) & (f.t >= start_s)]
+    delay = float(detected.t.iloc[0] - start_s) if len(detected) else float("nan")
+    bias_at = fault.drift_n(float(detected.t.iloc[0])) if len(detected) and fault else float("nan")
+    t = f.t.to_numpy()
     hands = np.hypot(np.diff(f.hands_x), np.diff(f.hands_y)) / dt
-    late = f.t.to_numpy()[1:] >= fault.start_s
-    true_force = np.hypot(after.Ftrue_x, after.Ftrue_y)
-    # the drift the law still sees: the injected offset minus what was subtracted
-    injected = np.array([fault.drift_n(float(t)) for t in f.t])
-    seen = injected - np.nan_to_num(f.sensor_drift.to_numpy()) if check else injected
+    after = t >= start_s
+    plateau = t >= end_s
+    second = round(1.0 / dt)
+    robot = _smooth(np.hypot(f.Ftrue_x, f.Ftrue_y).to_numpy()[after], second)
+    partner = _smooth(np.hypot(f.Fh_x, f.Fh_y).to_numpy()[after], second)
     return {
         "scenario": name,
         "seed": seed,
+        "fault": fault is not None,
         "check": check,
         "failure": result.summary.get("failure"),
         "success": result.summary.get("success"),
         "collisions": result.summary.get("collisions"),
-        "end_s": float(f.t.iloc[-1]),
+        "end_s": float(t[-1]),
         "detection_delay_s": delay,
         "drift_at_detection_n": bias_at,
         "drift_subtracted_end_n": float(np.nan_to_num(f.sensor_drift.iloc[-1])),
-        "drift_seen_end_n": float(seen[-1]),
-        "hands_speed_max_m_s": float(hands.max()),
-        "hands_speed_after_p95_m_s": float(np.percentile(hands[late], 95)),
-        "robot_force_after_max_n": float(true_force.max()),
-        "robot_force_after_mean_n": float(true_force.mean()),
-        "force_limit_share": float((after.safety_force_limit > 0).mean()),
-        "hold_share": float((after.safety_mode == 2).mean()),
+        "hands_speed_after_max_m_s": float(hands[after[1:]].max()),
+        "hands_speed_after_p95_m_s": float(np.percentile(hands[after[1:]], 95)),
+        # the robot's true force, 1 s means: its largest after the drift's start, and its
+        # mean on x once the drift is complete (the drift pushes it off by up to 30 N)
+        "robot_force_after_max_n": float(robot.max()),
+        "robot_force_x_plateau_mean_n": float(f.Ftrue_x.to_numpy()[plateau].mean()),
+        "partner_force_after_max_n": float(partner.max()),
+        "force_limit_share": float((f.safety_force_limit.to_numpy()[after] > 0).mean()),
+        "hold_share": float((f.safety_mode.to_numpy()[after] == 2).mean()),
     }
 
 
@@ -119,7 +132,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("what", choices=["residuals", "drift"])
     parser.add_argument("--scenarios", default=",".join(SCENARIOS))
-    parser.add_argument("--scenario", default="straight_walk")
+    parser.add_argument("--scenario", default="sensor_drift")
     parser.add_argument("--seeds", default="0-2")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--save", default=None)
@@ -140,7 +153,8 @@ def main(argv: list[str] | None = None) -> None:
         print(json.dumps({"runs": len(rows), "residual_max_n": largest}))
         return
     fault = Fault("force_drift", args.start, args.duration, args.value, args.axis)
-    tasks2 = [(args.scenario, s, fault, c) for s in seeds for c in (True, False)]
+    cases: list[tuple[Fault | None, bool]] = [(fault, True), (fault, False), (None, True)]
+    tasks2 = [(args.scenario, s, f, c) for s in seeds for f, c in cases]
     with ProcessPoolExecutor(jobs) as pool:
         for row in pool.map(drift_run, *zip(*tasks2, strict=True)):
             print(json.dumps(row), flush=True)

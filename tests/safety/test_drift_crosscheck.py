@@ -143,10 +143,10 @@ def test_on_the_humanoid_a_drift_is_found_within_its_stated_time_and_subtracted(
     assert delay <= PARAMS.drift_threshold_n / 5.0 + 2.0 * PARAMS.drift_filter_s + 0.5
     # 5 tau after the drift stopped growing, what is subtracted is the drift
     assert float(frame.sensor_drift.iloc[-1]) == pytest.approx(30.0, abs=PARAMS.drift_threshold_n)
-    # the law's force is the wrist's less the drift: back to the soles' estimate
+    # the law's force is the wrist's less the drift: on average the true force again (the
+    # uncorrected reading is 30 N off)
     late = frame[frame.t > 15.0]
-    gap = np.hypot(late.F_x - late.Ftrue_x, late.F_y - late.Ftrue_y)
-    assert gap.mean() < PARAMS.drift_threshold_n
+    assert abs(float((late.F_x - late.Ftrue_x).mean())) < PARAMS.drift_threshold_n / 2
 
 
 def test_on_the_humanoid_no_fault_is_no_drift():

@@ -16,6 +16,7 @@ import pytest
 from cocarry.errors import InvalidParameter
 from cocarry.runner import simulate
 from cocarry.safety.legs_status import LegsStatus
+from cocarry.safety.safety_mode import SafetyMode
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.safety.wrench_crosscheck import WrenchCrossCheck
 from cocarry.scenario import load_scenario
@@ -96,21 +97,52 @@ def test_the_supervisor_subtracts_a_drift_and_logs_it_at_start_and_end():
     assert safety is not None
     weight = scenario.table.mass_kg * 9.80665
     used = []
-    for k in range(round(40.0 / PERIOD)):
+    for k in range(round(60.0 / PERIOD)):
         t = k * PERIOD
-        # the drift grows from 5 s to 25 s (30 N), stays, then goes from 30 s to 35 s
-        drift = 30.0 * min(1.0, max(0.0, t - 5.0) / 20.0, max(0.0, 35.0 - t) / 5.0)
+        # the drift grows from 5 s to 25 s (30 N), stays, then goes from 40 s to 45 s
+        drift = 30.0 * min(1.0, max(0.0, t - 5.0) / 20.0, max(0.0, 45.0 - t) / 5.0)
         noise = 0.01 * math.sin(7.0 * t)  # never bit-identical (not "stuck")
-        force = np.array([drift + noise, noise, 0.5 * weight + noise, 0.0])
+        # the robot weighs the table alone at start-up, then the partner takes half
+        load = weight if t < scenario.control.startup_s else 0.5 * weight
+        force = np.array([drift + noise, noise, load + noise, 0.0])
         out = controller.step(t, force, legs=LegsStatus((0.0, 0.0), False, (0.0, 0.0)))
         used.append((t, float(out.force_used[0])))
+        if t > scenario.control.startup_s + 1.0:
+            assert safety.mode == SafetyMode.ENGAGED, t  # compliant, never held
     names = [(e.name, e.started) for e in safety.events if e.name == "sensor_drift"]
     assert names[:2] == [("sensor_drift", True), ("sensor_drift", False)]
     start = next(e.time_s for e in safety.events if e.name == "sensor_drift" and e.started)
     assert 5.0 < start < 5.0 + PARAMS.drift_threshold_n / 1.5 + 2.0 * PARAMS.drift_filter_s + 0.5
-    # once found, the law sees at most the threshold's worth of the drift
-    during = [f for t, f in used if start + PARAMS.drift_ramp_s < t < 30.0]
-    assert max(abs(f) for f in during) < PARAMS.drift_threshold_n
+    # once found, the law sees at most the filter's lag on the ramp (2 tau x 1.5 N/s), and
+    # nothing once the drift has stopped growing
+    during = [f for t, f in used if start + PARAMS.drift_ramp_s < t < 40.0]
+    assert max(abs(f) for f in during) < 2.0 * PARAMS.drift_filter_s * 1.5 + 0.5
+    steady = [f for t, f in used if 25.0 + 5.0 * PARAMS.drift_filter_s < t < 40.0]
+    assert max(abs(f) for f in steady) < 1.0
+
+
+def test_a_drift_beyond_its_largest_holds_the_hands():
+    scenario = load_scenario("straight_walk")
+    controller = build_controller(scenario, build_intention(scenario))
+    safety = controller.safety
+    assert safety is not None
+    weight = scenario.table.mass_kg * 9.80665
+    modes = []
+    for k in range(round(30.0 / PERIOD)):
+        t = k * PERIOD
+        drift = 4.0 * max(0.0, t - 5.0)  # 100 N at 30 s
+        noise = 0.01 * math.sin(7.0 * t)
+        # the robot weighs the table alone at start-up, then the partner takes half
+        load = weight if t < scenario.control.startup_s else 0.5 * weight
+        force = np.array([drift + noise, noise, load + noise, 0.0])
+        controller.step(t, force, legs=LegsStatus((0.0, 0.0), False, (0.0, 0.0)))
+        modes.append((t, drift, safety.mode))
+    held = [t for t, _, mode in modes if mode == SafetyMode.HOLD]
+    assert held, "never held"
+    # held once the estimated drift passes drift_max_n, not before (2 tau of lag at 4 N/s)
+    first = held[0]
+    assert 5.0 + PARAMS.drift_max_n / 4.0 <= first <= 5.0 + PARAMS.drift_max_n / 4.0 + 5.0
+    assert modes[-1][2] == SafetyMode.HOLD
 
 
 def test_on_the_dyad_the_check_is_absent():

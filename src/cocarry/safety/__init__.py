@@ -8,6 +8,7 @@ from cocarry.safety.safety_mode import SafetyMode
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.safety.safety_supervisor import SAFETY_SIGNALS, SafetySupervisor
 from cocarry.safety.sensor_monitor import SensorCheck, SensorMonitor
+from cocarry.safety.wrench_crosscheck import WrenchCrossCheck
 
 __all__ = [
     "SAFETY_SIGNALS",
@@ -21,4 +22,5 @@ __all__ = [
     "SafetySupervisor",
     "SensorCheck",
     "SensorMonitor",
+    "WrenchCrossCheck",
 ]

@@ -3,7 +3,9 @@
 It sits inside :class:`cocarry.scheme.carry_controller.CarryController`, so the dyad
 simulator, the MuJoCo humanoid and the live app are all supervised by the same object:
 
-1. the force reading is checked and cleaned (:class:`SensorMonitor`);
+1. the force reading is checked and cleaned (:class:`SensorMonitor`) and, where the host
+   gives a second estimate of the hands' force (the humanoid's soles), cross-checked
+   against it: a slow drift of the wrist sensor is subtracted (:class:`WrenchCrossCheck`);
 2. the mode is chosen: engaged, compliant (force over the limit), hold (no usable force, or
    the partner let go) or safe stop (the legs failed);
 3. Xd is kept within what the legs can follow (:class:`DesiredLimiter`), or set to X itself

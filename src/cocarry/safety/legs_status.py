@@ -15,8 +15,9 @@ class LegsStatus:
         hands_force_xy: A second estimate of the hands' horizontal force on the object (fx,
             fy) [N], world frame, independent of the wrist sensors: from the soles' force
             sensors and the robot's own motion (:mod:`cocarry.sensing.hands_force_from_soles`),
-            at the same tick as the force reading. None: the host has none (the dyad); the
-            supervisor's cross-check (:class:`WrenchCrossCheck`) then stays off.
+            at the tick of the force reading (its latency aside). None: the host has none
+            (the dyad); the supervisor's cross-check (:class:`WrenchCrossCheck`) then stays
+            off.
     """
 
     body_xy: tuple[float, float]

@@ -192,7 +192,7 @@ class SafetySupervisor:
         f0, f1 = check.force.tolist()[:2]
         cross.step(time_s, (f0 + applied[0], f1 + applied[1]), second)
         self.flags["sensor_drift"].update(
-            time_s, cross.detected, "{:.1f} N", math.hypot(*cross.correction)
+            time_s, cross.detected, "residual {:.1f} N", cross.residual_n
         )
 
     def _tare_detail(self) -> str:

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 from cocarry.errors import InvalidParameter
 from cocarry.parameters import Parameters, param
+from cocarry.sensing.humanoid_sensing_parameters import HumanoidSensingParameters
 from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 from cocarry.walking.walking_parameters import WalkingParameters
 
@@ -526,6 +527,13 @@ class MujocoSimulatorParameters(Parameters):
         "raw F): a heel strike jerked the wrists by up to 68 N in 0.15 s and the follower "
         "took a walk for a stop (measured); None: off",
         gt=0.0,
+    )
+    humanoid_sensing: HumanoidSensingParameters = param(
+        HumanoidSensingParameters(),
+        "-",
+        "The adaptive follower's reading of the wrists on the walking robot, set on top of the "
+        "scenario's planner.adaptive (HumanoidSensingParameters; enabled = false: the "
+        "scenario's, as on the dyad)",
     )
     fall_pelvis_height_m: float = param(
         0.7, "m", "The robot has fallen when its pelvis is below this height", gt=0.0, le=1.0

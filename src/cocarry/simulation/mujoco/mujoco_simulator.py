@@ -27,6 +27,7 @@ from cocarry.safety.legs_status import LegsStatus
 from cocarry.safety.safety_parameters import SafetyParameters
 from cocarry.scenario.builders import build_controller, build_intention, build_leader_device
 from cocarry.scenario.scenario import Scenario
+from cocarry.sensing.humanoid_sensing import adaptive_on_humanoid
 from cocarry.sensing.touchdown_cue_hold import TouchdownCueHold
 from cocarry.simulation.dyad.force_sensor import ForceSensor
 from cocarry.simulation.fault_injector import FaultInjector
@@ -208,8 +209,14 @@ class MujocoSimulator(SimulationHost):
             if scenario.has_partner
             else scenario.control
         )
+        # the adaptive follower reads the walking robot's wrists with the humanoid's settings
+        planner = dataclasses.replace(
+            scenario.planner,
+            adaptive=adaptive_on_humanoid(scenario.planner.adaptive, p.humanoid_sensing),
+        )
         self.carry_scenario = dataclasses.replace(
             scenario,
+            planner=planner,
             table=dataclasses.replace(table, height_m=carry_height),
             safety=humanoid_safety(scenario.safety, p.supervised, p.safety),
             control=control,

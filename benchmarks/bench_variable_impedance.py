@@ -6,9 +6,12 @@ On the population's test split (cocarry.evaluation, seed 0), the proactive follo
 episode twice, with the paper's constant gains and with the confidence schedule and its
 energy tank. It reports the mean |Fh| the partner applies (while the controller runs), the
 robot's frontal force RMS, success, and for the scheduled runs the tank's lowest level and
-the largest excess of W + S + T over the bound S(0) + T(0) (W the energy the scheduled
-feedback gave the object, S the admittance's storage, T the tank): the bound holds if it is
-<= 0 up to the discretisation.
+the largest excess of W + S + T - U over the bound S(0) + T(0) (W the energy the scheduled
+feedback gave the object, on the force measured and the motion commanded after the safety
+supervisor, S the admittance's storage, T the tank, counted at its floor if below it, U the
+energy of the supervisor's changes of the command that the tank and the storage could not
+pay): the bound holds if it is <= 0 (exact to rounding). It also reports the energy the
+supervisor's changes put into the account (paid from the tank or not) and U.
 
 ``--follower`` picks the follower (``adaptive``: the best one); ``--set NAME=VALUE`` (repeated)
 replaces fields of ``[variable_impedance]`` for the scheduled runs (e.g. ``--set
@@ -62,9 +65,18 @@ def run_episode(
     if schedule is not None:
         trace = list(schedule.trace)
         tank = np.array([s.tank_j for s in trace])
-        total = np.array([s.port_work_j + s.storage_j + s.tank_j for s in trace])
+        floor = schedule.params.tank.floor_j
+        # A tank below its floor counts as an excess (the bound holds only with T >= floor).
+        total = np.array(
+            [
+                s.port_work_j + s.storage_j + max(s.tank_j, floor) - s.supervisor_unpaid_j
+                for s in trace
+            ]
+        )
         out["tank_min_J"] = float(tank.min())
         out["bound_excess_J"] = float(np.max(total) - schedule.bound_j)
+        out["supervisor_drawn_J"] = float(schedule.tank.supervisor_drawn_j)
+        out["supervisor_unpaid_J"] = float(schedule.tank.supervisor_unpaid_j)
     return out
 
 
@@ -120,13 +132,15 @@ def main(argv: list[str] | None = None) -> dict:
     rows = []
     print(
         " episode              | constant: ok F_partner | scheduled: ok F_partner tank_min excess"
+        " supervisor_J unpaid_J"
     )
     for scenario, (a, b) in zip(scenarios, pairs, strict=True):
         rows.append((a, b))
         print(
             f" {scenario.name:20s} | {a['success']:4.0f} {a['partner_force_mean_N']:9.2f} |"
             f" {b['success']:4.0f} {b['partner_force_mean_N']:9.2f} {b['tank_min_J']:8.3f}"
-            f" {b['bound_excess_J']:+.2e}"
+            f" {b['bound_excess_J']:+.2e} {b['supervisor_drawn_J']:8.3f}"
+            f" {b['supervisor_unpaid_J']:8.3f}"
         )
     fa = np.array([a["partner_force_mean_N"] for a, _ in rows])
     fb = np.array([b["partner_force_mean_N"] for _, b in rows])
@@ -139,13 +153,18 @@ def main(argv: list[str] | None = None) -> dict:
         "success_scheduled": float(np.mean([b["success"] for _, b in rows])),
         "tank_min_J": float(min(b["tank_min_J"] for _, b in rows)),
         "bound_excess_max_J": float(max(b["bound_excess_J"] for _, b in rows)),
+        "supervisor_drawn_J": float(sum(b["supervisor_drawn_J"] for _, b in rows)),
+        "supervisor_unpaid_J": float(sum(b["supervisor_unpaid_J"] for _, b in rows)),
+        "episodes_unpaid": int(sum(b["supervisor_unpaid_J"] > 0.0 for _, b in rows)),
     }
     print(
         f"mean partner force: constant {report['partner_force_constant_N']:.2f} N, scheduled "
         f"{report['partner_force_scheduled_N']:.2f} N (lower in {report['lower_in']}/"
         f"{len(rows)}); success {report['success_constant']:.2f} vs "
         f"{report['success_scheduled']:.2f}; tank min {report['tank_min_J']:.3f} J; "
-        f"largest excess over the bound {report['bound_excess_max_J']:+.2e} J"
+        f"largest excess over the bound {report['bound_excess_max_J']:+.2e} J; supervisor's "
+        f"energy {report['supervisor_drawn_J']:.3f} J, unpaid {report['supervisor_unpaid_J']:.3f}"
+        f" J (in {report['episodes_unpaid']} episodes)"
     )
     return report
 

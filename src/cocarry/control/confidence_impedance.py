@@ -35,6 +35,8 @@ from cocarry.parameters import Parameters, param
 from cocarry.planning.primitive import Primitive
 
 Vector = NDArray[np.float64]
+#: The axes whose gains the schedule sets (x, y, yaw); z keeps Table II's.
+_SCHEDULED = np.array([True, True, False, True])
 
 
 @dataclass(frozen=True)
@@ -124,6 +126,8 @@ class ImpedanceSample:
     tank_j: float
     storage_j: float
     port_work_j: float
+    #: Energy of the supervisor's changes of the command the tank could not pay (so far) [J].
+    supervisor_unpaid_j: float = 0.0
 
 
 class ConfidenceImpedance:
@@ -155,6 +159,8 @@ class ConfidenceImpedance:
         #: Energy the feedback part of the robot's force gave the object, relative to Xd [J].
         self.port_work_j = 0.0
         self.storage0_j: float | None = None
+        self._last_storage = 0.0
+        self._last_measured = np.zeros(4)
         self.trace: deque[ImpedanceSample] = deque(maxlen=200_000)
 
     def storage(self, error: Vector) -> float:
@@ -248,12 +254,23 @@ class ConfidenceImpedance:
         rate = np.asarray(velocity, dtype=float) - np.asarray(desired_velocity, dtype=float)
         port_force = np.asarray(force, dtype=float) - np.asarray(feedforward, dtype=float)
         if self._have_last:
-            # What the damping dissipated and the port received over the last tick.
+            # What the damping dissipated and the port received over the last tick, on the
+            # motion the hands were commanded (after the supervisor) and the force measured.
             mean_rate = 0.5 * (rate + self._last_error_rate)
             dissipated = float(np.sum(self.law.damping * mean_rate * mean_rate)) * dt
             self.tank.charge(dissipated)
             mean_force = 0.5 * (port_force + self._last_force)
-            self.port_work_j += float(np.sum(mean_force * mean_rate)) * dt
+            work = float(np.sum(mean_force * mean_rate)) * dt
+            self.port_work_j += work
+            # The law's own balance is dS + dW = -dissipated; what it does not explain (the
+            # supervisor's change of the command, a faded or held force, the discretisation)
+            # is paid by the tank, or credited to it.
+            fed = self.law.fed_force
+            supervised = not self.law.state_is_own() or (
+                fed is not None and not np.array_equal(fed, self._last_measured)
+            )
+            residual = work + self.storage(error) - self._last_storage + dissipated
+            self.tank.draw(residual, supervisor=supervised)
         else:
             self.storage0_j = self.storage(error)
         if primitive != self._primitive:
@@ -288,12 +305,14 @@ class ConfidenceImpedance:
             b[[0, 1, 3]] = self.nominal_b[[0, 1, 3]] * p.damping_stopping
         if primitive is None:
             k, b = self.nominal_k.copy(), self.nominal_b.copy()
-        k = self.tank.limit_stiffness(self.law.stiffness, k, error)
+        k = self.tank.limit_stiffness(self.law.stiffness, k, error, _SCHEDULED)
         if not (np.array_equal(k, self.law.stiffness) and np.array_equal(b, self.law.damping)):
             self.law.set_gains(k, b)
         self._last_error_rate = rate
         self._last_force = port_force
         self._have_last = True
+        self._last_storage = self.storage(error)
+        self._last_measured = np.array(force, dtype=float)
         self.trace.append(
             ImpedanceSample(
                 time_s,
@@ -304,5 +323,6 @@ class ConfidenceImpedance:
                 self.tank.energy_j,
                 self.storage(error),
                 self.port_work_j,
+                self.tank.supervisor_unpaid_j,
             )
         )

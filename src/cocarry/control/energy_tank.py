@@ -1,13 +1,22 @@
 """An energy tank that keeps the variable-gain admittance passive (beyond the paper).
 
-Storage of the admittance (3) about its equilibrium X0, per axis, with e = X - X0:
-``S = 1/2 K e^2``. With constant K, ``dS/dt = -B de^2 - F de``: the power the robot gives
-the object through the port (F, de) is bounded by the decrease of S (passive). A change of K
-changes S by ``1/2 dK e^2`` without any work at the port: raising K could inject energy.
-The tank stores a share of the power the damping dissipates and pays for every rise of K;
-K may only rise as far as the tank can pay, so ``S + T`` never grows, and the energy the
-robot gives through the port never exceeds ``S(0) + T(0)`` plus the dissipated share
-(docs/control.md, "Beyond the paper", gives the proof sketch).
+Storage of the admittance (3) about its desired trajectory, per axis, with e = X - Xd:
+``S = 1/2 K e^2``. With constant K and the law's own motion, ``dS/dt = -B de^2 - F' de``: the
+energy the robot gives the object through the port (F', de) is bounded by the decrease of S
+(passive). Two things break that balance: a change of K changes S by ``1/2 dK e^2`` without
+any work at the port, and the safety supervisor, which changes the command after the law
+(its speed, acceleration and reach limits, the faded force of a bumpless start, held forces):
+the hands then do not move as (3) says, and the balance is off by what the change did.
+
+The tank's level is kept as the energy left in the budget: it takes in a share of the power
+the damping dissipates, pays for every rise of K, and pays (or is credited) every tick the
+part of the measured port power and storage change that the law's own balance does not
+explain (:meth:`EnergyTank.draw`: the supervisor's change of the command, and the
+discretisation). K may only rise as far as the tank can pay, and when a supervisor's change
+draws the tank below its floor, K is lowered until the storage it releases refills it. So
+``W + S + T`` never grows and T never goes below its floor: the energy the robot gives through
+the port never exceeds ``S(0) + T(0)`` (docs/control.md, "Beyond the paper", gives the proof
+sketch).
 """
 
 from __future__ import annotations
@@ -35,7 +44,8 @@ class EnergyTankParameters(Parameters):
 
 
 class EnergyTank:
-    """Meters the energy that stiffness changes cost, and refuses what it cannot pay.
+    """Meters the energy that stiffness changes and the supervisor cost, and refuses what it
+    cannot pay.
 
     Args:
         params: Capacity, floor and intake.
@@ -55,19 +65,60 @@ class EnergyTank:
         #: Energy the tank could not take in because it was full, [J] (it is dissipated).
         self.spilled_j = 0.0
         self.refused_j = 0.0
+        #: Energy drawn by what the law's balance does not explain (the supervisor's changes
+        #: of the command, the discretisation), net of what was credited back, [J].
+        self.drawn_j = 0.0
+        #: Storage released by lowering K below the schedule's wish to refill the tank, [J].
+        self.released_j = 0.0
+        #: Energy the safety supervisor's changes of the command put into the account that
+        #: neither the tank nor the storage could pay, [J] (booked, not drawn from the tank).
+        self.supervisor_unpaid_j = 0.0
+        #: All the energy the supervisor's changes put into the account (paid or not) [J].
+        self.supervisor_drawn_j = 0.0
+        #: The largest shortfall below the floor left after :meth:`limit_stiffness` [J]:
+        #: 0 while the guarantee holds.
+        self.deficit_j = 0.0
+        self._supervisor_draw = 0.0
+
+    def _take(self, energy_j: float) -> None:
+        """Add ``energy_j`` >= 0, spilling what exceeds the capacity."""
+        room = self.params.capacity_j - self.energy_j
+        taken = min(energy_j, max(0.0, room))
+        self.energy_j += taken
+        self.spilled_j += energy_j - taken
 
     def charge(self, dissipated_j: float) -> None:
         """Take in ``intake`` of the energy the damping dissipated over a tick."""
-        gain = self.params.intake * max(0.0, dissipated_j)
-        room = self.params.capacity_j - self.energy_j
-        taken = min(gain, room)
-        self.energy_j += taken
-        self.spilled_j += gain - taken
+        self._take(self.params.intake * max(0.0, dissipated_j))
 
-    def limit_stiffness(self, k_now: Vector, k_wanted: Vector, error: Vector) -> Vector:
+    def draw(self, energy_j: float, supervisor: bool = False) -> None:
+        """Pay ``energy_j`` that entered the account outside the law's balance (> 0); of what
+        left it (< 0: dissipated beyond the estimate), take in ``intake`` as of dissipation.
+
+        The level may go below the floor here; the next :meth:`limit_stiffness` restores it
+        from the storage, and what it cannot restore of a draw made ``supervisor`` (the safety
+        supervisor changed the command over the tick) is booked as
+        :attr:`supervisor_unpaid_j` instead of leaving the tank below its floor.
+        """
+        self.drawn_j += energy_j
+        if energy_j >= 0.0:
+            if supervisor:
+                self.supervisor_drawn_j += energy_j
+            self.energy_j -= energy_j
+            self._supervisor_draw = energy_j if supervisor else 0.0
+        else:
+            self._take(-self.params.intake * energy_j)
+            self._supervisor_draw = 0.0
+
+    def limit_stiffness(
+        self, k_now: Vector, k_wanted: Vector, error: Vector, lowerable: Vector | None = None
+    ) -> Vector:
         """The stiffness the tank can pay for: rises are scaled down to what it holds.
 
-        Lowering K releases ``1/2 |dK| e^2`` back into the tank (up to its capacity).
+        Lowering K releases ``1/2 |dK| e^2`` back into the tank (up to its capacity). When the
+        tank is below its floor even so (a supervisor's change drew it), the stiffness of the
+        ``lowerable`` axes (default: all) is lowered further, by one fraction on all of them,
+        until the storage released refills the tank to its floor, K = 0 at most.
         """
         k_now = np.asarray(k_now, dtype=float)
         k_wanted = np.asarray(k_wanted, dtype=float)
@@ -78,10 +129,26 @@ class EnergyTank:
         back = float(-np.sum(cost[~rises]))
         available = self.energy_j + back - self.params.floor_j
         k = k_wanted.copy()
-        if need > available:
+        if need > 0.0 and need > available:
             scale = max(0.0, available) / need
             k[rises] = k_now[rises] + scale * (k_wanted[rises] - k_now[rises])
             self.refused_j += need - max(0.0, available)
         paid = float(np.sum(0.5 * (k - k_now) * e2))
-        self.energy_j = min(self.params.capacity_j, self.energy_j - paid)
+        energy = self.energy_j - paid
+        short = self.params.floor_j - energy
+        if short > 0.0:
+            axes = np.ones(k.shape, bool) if lowerable is None else np.asarray(lowerable, bool)
+            releasable = float(np.sum(0.5 * k[axes] * e2[axes]))
+            if releasable > 0.0:
+                fraction = min(1.0, short / releasable)
+                k[axes] *= 1.0 - fraction
+                energy += fraction * releasable
+                self.released_j += fraction * releasable
+            short = self.params.floor_j - energy
+            booked = min(max(short, 0.0), self._supervisor_draw)
+            self.supervisor_unpaid_j += booked
+            energy += booked
+            self.deficit_j = max(self.deficit_j, self.params.floor_j - energy)
+        self._supervisor_draw = 0.0
+        self.energy_j = min(self.params.capacity_j, energy)
         return k

@@ -27,6 +27,27 @@ class VariableAdmittanceLaw(AdmittanceLaw):
         super().__init__(gains, period_s)
         self.stiffness = gains.stiffness.copy()
         self.damping = gains.damping.copy()
+        # The last step's own output and the force it was fed: a host that changes the
+        # state after the step (the safety supervisor's limits) or feeds another force
+        # than the measured one (its bumpless fade) is seen by comparing with them.
+        self._own_position: Vector | None = None
+        self._own_velocity: Vector | None = None
+        self.fed_force: Vector | None = None
+
+    def step(self, force_measured: Vector, xd: Vector, dxd: Vector, ddxd: Vector) -> Vector:
+        """:meth:`AdmittanceLaw.step`, remembering its output and the force fed."""
+        position = super().step(force_measured, xd, dxd, ddxd)
+        self._own_position, self._own_velocity = position, self.state.velocity
+        self.fed_force = np.array(force_measured, dtype=float)
+        return position
+
+    def state_is_own(self) -> bool:
+        """True if the state is still the last step's own output (no limit changed it)."""
+        own_x, own_v = self._own_position, self._own_velocity
+        if own_x is None or own_v is None:
+            return True
+        s = self.state
+        return bool(np.array_equal(s.position, own_x) and np.array_equal(s.velocity, own_v))
 
     def set_gains(self, stiffness: Vector, damping: Vector) -> None:
         """K and B per axis (x, y, z, yaw) for the next steps.

@@ -19,6 +19,13 @@ over the turning segments (each until 1 s after its end), per episode, then aver
 the episodes and seeds. ``--method`` sets ``planner.rotation_centre.method`` (the centred
 follower's estimator). Own pivots: ``--followers`` adds columns (``adaptive``: the adaptive
 follower, which plays the intended lateral and angular velocity together).
+
+``--population`` draws the episodes from another population file or a shipped one by name:
+``pivots`` (the default population whose partners pivot about X, the table's middle or their
+own grasp in the turns and curves of open-floor scripts; the true centre of each turning
+segment is its ``pivot_m``). ``--pivoted`` keeps only the episodes with a turning segment
+about a point other than X; ``--workers`` (at most 2) runs episodes in parallel processes
+(the figures do not depend on it).
 """
 
 from __future__ import annotations
@@ -26,6 +33,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
+from multiprocessing import Pool
 
 import numpy as np
 
@@ -119,28 +127,60 @@ def turning_forces(
     }
 
 
+def pivots(episode) -> list[float]:
+    """The true centre (pivot_m ahead of X) of each of the episode's turning segments."""
+    return [
+        seg.pivot_m
+        for seg, label in zip(episode.scenario.intention, episode.labels, strict=True)
+        if label.kind in TURNING_KINDS
+    ]
+
+
+def _episode_rows(job) -> list[list[dict[str, float]]]:
+    episode, names, seeds, method = job
+    logging.disable(logging.WARNING)
+    return [[turning_forces(episode, n, seed, method) for n in names] for seed in seeds]
+
+
 def population_main(
     split: str,
     count: int,
     followers: list[str],
     seeds: list[int | None],
     method: str | None = None,
+    population: str | None = None,
+    pivoted: bool = False,
+    workers: int = 1,
 ) -> dict:
     episodes = [
         e
-        for e in draw_episodes(load_population(None), split, count, seed=0)
+        for e in draw_episodes(load_population(population), split, count, seed=0)
         if any(label.kind in TURNING_KINDS for label in e.labels)
+        and (not pivoted or any(d != 0.0 for d in pivots(e)))
     ]
     names = ["proactive", *[f for f in followers if f != "proactive"]]
-    print(f"{split} split, first {count} episodes: {len(episodes)} with a turn or a curve")
-    print(" episode              seed | " + " | ".join(f"{n}: frontal lateral ok" for n in names))
+    what = "a turn or a curve about a point other than X" if pivoted else "a turn or a curve"
+    print(
+        f"population {population or 'default'}, {split} split, first {count} episodes: "
+        f"{len(episodes)} with {what}"
+    )
+    print(
+        " episode              seed pivots_m | "
+        + " | ".join(f"{n}: frontal lateral ok" for n in names)
+    )
+    jobs = [(episode, names, seeds, method) for episode in episodes]
+    if workers > 1:
+        with Pool(workers) as pool:
+            per_episode = pool.map(_episode_rows, jobs, chunksize=1)
+    else:
+        per_episode = [_episode_rows(job) for job in jobs]
     rows = []
-    for episode in episodes:
-        for seed in seeds:
-            row = [turning_forces(episode, n, seed, method) for n in names]
+    for episode, episode_rows in zip(episodes, per_episode, strict=True):
+        centres = ",".join(f"{d:.2f}" for d in pivots(episode))
+        for seed, row in zip(seeds, episode_rows, strict=True):
             rows.append(row)
             print(
-                f" {episode.name:20s} {seed!s:4s} | "
+                f" {episode.scenario.name:20s} {seed!s:4s} {centres:8s} | "
                 + " | ".join(
                     f"{r['frontal_rms_N']:7.2f} {r['lateral_rms_N']:7.2f} {r['success']:2.0f}"
                     for r in row
@@ -196,12 +236,32 @@ def main(argv: list[str] | None = None) -> dict:
         default=None,
         help="the centre estimator (planner.rotation_centre.method; default: the parameter's)",
     )
+    parser.add_argument(
+        "--population",
+        default=None,
+        help="--split: a population file, or a shipped one by name (pivots); default: default",
+    )
+    parser.add_argument(
+        "--pivoted",
+        action="store_true",
+        help="--split: only episodes with a turning segment about a point other than X",
+    )
+    parser.add_argument("--workers", type=int, default=1, choices=(1, 2), help="processes")
     args = parser.parse_args(argv)
     logging.disable(logging.WARNING)
     followers = [f for f in args.followers.split(",") if f]
     if args.split is not None:
         seeds = [None if s == "none" else int(s) for s in args.sim_seeds.split(",")]
-        return population_main(args.split, args.episodes, followers, seeds, args.method)
+        return population_main(
+            args.split,
+            args.episodes,
+            followers,
+            seeds,
+            args.method,
+            args.population,
+            args.pivoted,
+            args.workers,
+        )
     extra = [f for f in followers if f not in ("proactive", "centred")]
     report = {}
     print(

@@ -104,7 +104,7 @@ def draw_episode(population: Population, split: str, index: int, seed: int) -> E
             room = two_door_room(poses, times, footprint, rooms, layout, rng)
         else:
             kinds = STRAIGHT_KINDS if kind == "corridor" else MOVE_KINDS
-            segments, labels = draw_script(population.intention, rng, kinds)
+            segments, labels = draw_script(population.intention, rng, kinds, table.length_m)
             times, poses = intended_poses(segments, period)
             if kind == "corridor":
                 room = corridor_room(poses, footprint, rooms, rng)
@@ -120,7 +120,7 @@ def draw_episode(population: Population, split: str, index: int, seed: int) -> E
     parameters["room.kind"] = kind
     parameters["room.attempts"] = float(attempts)
     parameters.update(room.parameters)
-    parameters.update(script_statistics(labels, segments))
+    parameters.update(script_statistics(labels, segments, population.intention.pivot.drawn))
     final = poses[-1]
     parameters["intention.final_distance_m"] = float(math.hypot(final[0], final[1]))
     parameters["intention.final_yaw_deg"] = float(math.degrees(final[2]))

@@ -53,20 +53,36 @@ def uniform(rng: np.random.Generator, bounds: Range) -> float:
 
 
 class ScriptBuilder:
-    """Accumulates segments and their labels, keeping the current target velocity."""
+    """Accumulates segments and their labels, keeping the current target velocity.
 
-    def __init__(self, ranges: IntentionRanges, rng: np.random.Generator) -> None:
+    ``table_length_m`` places the pivots of turns and curves (the table's middle, the
+    partner's grasp) when the ranges draw them (``ranges.pivot``); None: about X always.
+    """
+
+    def __init__(
+        self,
+        ranges: IntentionRanges,
+        rng: np.random.Generator,
+        table_length_m: float | None = None,
+    ) -> None:
         self.ranges = ranges
         self.rng = rng
+        self.table_length_m = table_length_m
         self.segments: list[IntentionSegment] = []
         self.labels: list[SegmentLabel] = []
         self.velocity: Velocity = (0.0, 0.0, 0.0)
         self.time_s = 0.0
 
     def add(
-        self, kind: str, velocity: Velocity, duration_s: float, ramp_s: float | None = None
+        self,
+        kind: str,
+        velocity: Velocity,
+        duration_s: float,
+        ramp_s: float | None = None,
+        pivot_m: float = 0.0,
     ) -> None:
-        """Append a segment; its ramp is drawn (at most its duration) unless given."""
+        """Append a segment; its ramp is drawn (at most its duration) unless given.
+        ``velocity`` is that of the pivot ``pivot_m`` ahead of X (X itself when 0)."""
         velocity = (
             round(velocity[0], DECIMALS),
             round(velocity[1], DECIMALS),
@@ -78,7 +94,11 @@ class ScriptBuilder:
         ramp = min(round(drawn, DECIMALS), duration_s)
         self.segments.append(
             IntentionSegment(
-                label=label.value, duration_s=duration_s, velocity=velocity, ramp_s=ramp
+                label=label.value,
+                duration_s=duration_s,
+                velocity=velocity,
+                ramp_s=ramp,
+                pivot_m=round(pivot_m, DECIMALS),
             )
         )
         self.labels.append(SegmentLabel(kind, label.value, is_primitive, self.time_s, duration_s))
@@ -93,6 +113,17 @@ class ScriptBuilder:
     def walking(self) -> bool:
         f, lat, w = self.velocity
         return f != 0.0 and lat == 0.0 and w == 0.0
+
+    def pivot(self) -> float:
+        """The pivot of a turn or a curve [m ahead of X]: drawn among X, the table's middle
+        and the partner's grasp by ``ranges.pivot``'s weights; X (0, nothing drawn) when
+        no other point is weighted or the table's length is not known."""
+        weights = self.ranges.pivot
+        if not weights.drawn or self.table_length_m is None:
+            return 0.0
+        w = np.array([weights.hands, weights.middle, weights.grasp])
+        where = int(self.rng.choice(3, p=w / w.sum()))
+        return (0.0, 0.5, 1.0)[where] * self.table_length_m
 
     def stop(self, bounds: Range | None = None) -> None:
         self.add("stop", (0.0, 0.0, 0.0), uniform(self.rng, bounds or self.ranges.stop_s))
@@ -131,7 +162,8 @@ def draw_move(b: ScriptBuilder, kind: str) -> None:
         b.from_rest()
         rate = uniform(rng, r.turn_rate_rad_s)
         angle = math.radians(uniform(rng, r.turn_angle_deg))
-        b.add(kind, (0.0, 0.0, _sign(rng) * rate), angle / rate)
+        sign = _sign(rng)
+        b.add(kind, (0.0, 0.0, sign * rate), angle / rate, pivot_m=b.pivot())
     elif kind == "curve":
         draw_curve(b, uniform(rng, r.curve_radius_m), math.radians(uniform(rng, r.curve_angle_deg)))
     elif kind == "diagonal":
@@ -173,15 +205,19 @@ def draw_curve(
     rate = speed / radius_m
     duration = min(angle_rad / rate, LONGEST_CURVE_S)
     turn_sign = _sign(rng) if sign is None else sign
-    b.add("curve", (speed, 0.0, turn_sign * rate), duration)
+    b.add("curve", (speed, 0.0, turn_sign * rate), duration, pivot_m=b.pivot())
 
 
 def draw_script(
-    ranges: IntentionRanges, rng: np.random.Generator, kinds: Sequence[str] = MOVE_KINDS
+    ranges: IntentionRanges,
+    rng: np.random.Generator,
+    kinds: Sequence[str] = MOVE_KINDS,
+    table_length_m: float | None = None,
 ) -> tuple[tuple[IntentionSegment, ...], tuple[SegmentLabel, ...]]:
     """A start-up stop, a number of moves drawn among ``kinds`` by their weights (a stop after
-    a moving move with ``stop_probability``), and a final stop."""
-    b = ScriptBuilder(ranges, rng)
+    a moving move with ``stop_probability``), and a final stop. Turns and curves pivot as
+    ``ranges.pivot`` draws them (``table_length_m`` places the table's points)."""
+    b = ScriptBuilder(ranges, rng, table_length_m)
     b.stop(ranges.start_stop_s)
     weights = np.array([getattr(ranges.weights, k) if k in kinds else 0.0 for k in MOVE_KINDS])
     if weights.sum() <= 0.0:
@@ -197,9 +233,10 @@ def draw_script(
 
 
 def script_statistics(
-    labels: Sequence[SegmentLabel], segments: Sequence[IntentionSegment]
+    labels: Sequence[SegmentLabel], segments: Sequence[IntentionSegment], pivots: bool = False
 ) -> dict[str, float]:
-    """Numbers that characterise a drawn script, recorded with each episode."""
+    """Numbers that characterise a drawn script, recorded with each episode; with ``pivots``
+    (a population that draws them) also the ground truth of the turns' centres."""
     speeds = [math.hypot(s.velocity[0], s.velocity[1]) for s in segments]
     rates = [abs(s.velocity[2]) for s in segments]
     moving = [lab for lab in labels if lab.label != "stop"]
@@ -208,8 +245,21 @@ def script_statistics(
         f"intention.{kind}_s": float(sum(lab.duration_s for lab in labels if lab.kind == kind))
         for kind in MOVE_KINDS
     }
+    pivot_stats: dict[str, float] = {}
+    if pivots:
+        turning = [
+            seg for seg, lab in zip(segments, labels, strict=True) if lab.kind in ("turn", "curve")
+        ]
+        offsets = [seg.pivot_m for seg in turning]
+        pivot_stats = {
+            # The true centre of each turn and curve is its segment's pivot_m.
+            "intention.pivot_turns": float(sum(d != 0.0 for d in offsets)),
+            "intention.pivot_max_m": float(max((abs(d) for d in offsets), default=0.0)),
+            "intention.pivot_mean_m": float(np.mean(offsets)) if offsets else 0.0,
+        }
     return {
         **per_kind,
+        **pivot_stats,
         "intention.duration_s": float(sum(s.duration_s for s in segments)),
         "intention.segments": float(len(segments)),
         "intention.max_speed_m_s": float(max(speeds)),

@@ -48,6 +48,27 @@ class MoveWeights(Parameters):
 
 
 @dataclass(frozen=True)
+class PivotWeights(Parameters):
+    """Where the partner pivots in each turn and curve of a drawn script, by relative weight
+    (beyond the paper): about X itself (the paper's fixed centre), the table's middle, or the
+    partner's own grasp (the table's length ahead of X). With only ``hands`` weighted (the
+    default) nothing is drawn, so a population without pivots draws as it always did."""
+
+    hands: float = param(1.0, "-", "about X, the middle of the robot's hands", ge=0.0, le=100.0)
+    middle: float = param(0.0, "-", "about the table's middle", ge=0.0, le=100.0)
+    grasp: float = param(0.0, "-", "about the partner's grasp", ge=0.0, le=100.0)
+
+    @property
+    def drawn(self) -> bool:
+        """Whether a pivot is drawn at all (a point other than X has a weight)."""
+        return self.middle > 0.0 or self.grasp > 0.0
+
+    def validate(self) -> None:
+        if self.hands + self.middle + self.grasp <= 0.0:
+            raise InvalidParameter("hands", self.hands, "at least one weight > 0")
+
+
+@dataclass(frozen=True)
 class IntentionRanges(Parameters):
     """The partner's scripted intention: how many moves, and the range of each move's values.
 
@@ -108,6 +129,9 @@ class IntentionRanges(Parameters):
         (0.6, 1.2), "s", "minimum-jerk ramp to each new velocity", gt=0.0, le=10.0, length=2
     )
     weights: MoveWeights = param(MoveWeights(), "-", "how often each move is drawn")
+    pivot: PivotWeights = param(
+        PivotWeights(), "-", "where the partner pivots in turns and curves (default: about X)"
+    )
 
     def validate(self) -> None:
         _check_ranges(self)

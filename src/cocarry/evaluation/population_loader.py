@@ -17,14 +17,33 @@ def default_population_path() -> Path:
     return Path(str(resources.files("cocarry.evaluation") / "data" / DEFAULT_POPULATION))
 
 
+def shipped_population_path(name: str) -> Path:
+    """The shipped population ``name`` (``default``, ``pivots``): ``data/NAME_population.toml``."""
+    return Path(str(resources.files("cocarry.evaluation") / "data" / f"{name}_population.toml"))
+
+
+def population_source(path_or_name: str | Path | None) -> Path:
+    """A population file's path: the shipped default for None, a shipped population for a
+    bare name that is not a file (``pivots``), else the path itself."""
+    if path_or_name is None:
+        return default_population_path()
+    path = Path(path_or_name)
+    if not path.exists() and path.suffix == "" and len(path.parts) == 1:
+        shipped = shipped_population_path(str(path))
+        if shipped.exists():
+            return shipped
+    return path
+
+
 def load_population(path: str | Path | None = None) -> Population:
-    """Read and validate a population (the shipped default when ``path`` is None).
+    """Read and validate a population (the shipped default when ``path`` is None; a bare
+    name that is not a file, e.g. ``pivots``, is a shipped population).
 
     Raises:
         ScenarioError: The file is missing or not TOML.
         InvalidParameter: A key is unknown, of the wrong type or out of range.
     """
-    source = Path(path) if path is not None else default_population_path()
+    source = population_source(path)
     try:
         data = tomllib.loads(source.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:

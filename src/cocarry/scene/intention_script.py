@@ -43,7 +43,8 @@ class IntentionScript:
         start = 0.0
         for seg in self.segments:
             end = start + seg.duration_s
-            target = np.array(seg.velocity)
+            # The velocity of X (a pivot ahead of X adds the lateral motion of a rigid turn).
+            target = np.array(seg.x_velocity)
             mask = (self.times >= start - 1e-12) & (self.times < end - 1e-12)
             # The minimum-jerk ramp s(x) = 10x^3 - 15x^4 + 6x^5 on [0, 1] and ds/dx, on every
             # sample of the segment at once (a Reset of the live app builds this while the

@@ -6,12 +6,12 @@ On the population's test split (cocarry.evaluation, seed 0), the proactive follo
 episode twice, with the paper's constant gains and with the confidence schedule and its
 energy tank. It reports the mean |Fh| the partner applies (while the controller runs), the
 robot's frontal force RMS, success, and for the scheduled runs the tank's lowest level and
-the largest excess of W + S + T - U over the bound S(0) + T(0) (W the energy the scheduled
+the largest excess of W + S + T over the bound S(0) + T(0) (W the energy the scheduled
 feedback gave the object, on the force measured and the motion commanded after the safety
-supervisor, S the admittance's storage, T the tank, counted at its floor if below it, U the
-energy of the supervisor's changes of the command that the tank and the storage could not
-pay): the bound holds if it is <= 0 (exact to rounding). It also reports the energy the
-supervisor's changes put into the account (paid from the tank or not) and U.
+supervisor, S the admittance's storage, T the tank, counted at its floor if below it): the
+bound holds if it is <= 0. It also reports the energy the supervisor's changes of the command
+put into the account, and U, what of it nothing could pay (the energy absorbed and not kept,
+the tank, the storage): the excess is at most U (docs/control.md).
 
 ``--follower`` picks the follower (``adaptive``: the best one); ``--set NAME=VALUE`` (repeated)
 replaces fields of ``[variable_impedance]`` for the scheduled runs (e.g. ``--set
@@ -67,12 +67,7 @@ def run_episode(
         tank = np.array([s.tank_j for s in trace])
         floor = schedule.params.tank.floor_j
         # A tank below its floor counts as an excess (the bound holds only with T >= floor).
-        total = np.array(
-            [
-                s.port_work_j + s.storage_j + max(s.tank_j, floor) - s.supervisor_unpaid_j
-                for s in trace
-            ]
-        )
+        total = np.array([s.port_work_j + s.storage_j + max(s.tank_j, floor) for s in trace])
         out["tank_min_J"] = float(tank.min())
         out["bound_excess_J"] = float(np.max(total) - schedule.bound_j)
         out["supervisor_drawn_J"] = float(schedule.tank.supervisor_drawn_j)

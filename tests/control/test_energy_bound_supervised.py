@@ -31,13 +31,18 @@ def _scheduled(scenario, faults=()):
 
 
 def _excess(schedule) -> tuple[float, float]:
-    """The largest excess of W + S + T - U over the bound, and the tank's lowest level."""
+    """The largest excess of W + S + T over the bound S(0) + T(0) + U, and the tank's lowest
+    level; checks the account's identity W + S + T + R = S(0) + T(0) + U at every tick."""
     trace = list(schedule.trace)
     floor = schedule.params.tank.floor_j
-    total = np.array(
-        [s.port_work_j + s.storage_j + max(s.tank_j, floor) - s.supervisor_unpaid_j for s in trace]
+    for s in trace:
+        total = s.port_work_j + s.storage_j + s.tank_j + s.reserve_j - s.supervisor_unpaid_j
+        assert total == pytest.approx(schedule.bound_j, abs=1e-8), s.time_s
+        assert s.reserve_j >= -EXACT
+    excess = max(
+        s.port_work_j + s.storage_j + max(s.tank_j, floor) - s.supervisor_unpaid_j for s in trace
     )
-    return float(total.max() - schedule.bound_j), min(s.tank_j for s in trace)
+    return float(excess - schedule.bound_j), min(s.tank_j for s in trace)
 
 
 def _assert_bound(sim):
@@ -88,10 +93,9 @@ def test_the_bound_holds_where_the_supervisor_limits_the_hands(index):
     sim = DyadSimulator(_scheduled(episode.scenario), follower="adaptive")
     sim.run()
     schedule = _assert_bound(sim)
-    assert schedule.tank.supervisor_drawn_j > 0.0  # the supervisor's changes cost energy
-    if index == 12:
-        # All of it paid from the tank.
-        assert schedule.tank.supervisor_unpaid_j == 0.0
+    assert schedule.tank.supervisor_drawn_j > 0.1  # the supervisor's changes cost energy
+    # All of it paid from what the robot had absorbed, the tank and the storage.
+    assert schedule.tank.supervisor_unpaid_j == 0.0
 
 
 def test_without_the_supervisor_nothing_is_booked_to_it():
@@ -106,6 +110,17 @@ def test_without_the_supervisor_nothing_is_booked_to_it():
     excess, tank_min = _excess(schedule)
     assert excess <= EXACT and tank_min >= schedule.params.tank.floor_j - EXACT
     assert schedule.tank.supervisor_drawn_j == 0.0 and schedule.tank.supervisor_unpaid_j == 0.0
+
+
+def test_a_draw_is_paid_from_the_energy_absorbed_and_not_kept_first():
+    tank = EnergyTank(EnergyTankParameters(initial_j=0.5, capacity_j=1.0, intake=0.5))
+    tank.charge(1.0)  # 0.5 J to the tank (full: 1.0 J), 0.5 J to R
+    assert (tank.energy_j, tank.reserve_j) == (1.0, 0.5)
+    tank.charge(0.4)  # the tank is full: all of it to R
+    assert tank.reserve_j == pytest.approx(0.9) and tank.spilled_j == pytest.approx(0.2)
+    tank.draw(1.2, supervisor=True)
+    assert tank.reserve_j == 0.0 and tank.energy_j == pytest.approx(0.7)
+    assert tank.supervisor_drawn_j == pytest.approx(1.2) and tank.supervisor_unpaid_j == 0.0
 
 
 def test_a_draw_below_the_floor_is_paid_from_the_storage_then_booked_to_the_supervisor():

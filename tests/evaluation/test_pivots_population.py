@@ -99,6 +99,8 @@ def test_pivots_are_drawn_at_x_the_tables_middle_and_the_partners_grasp() -> Non
             where = {0.0: "hands", round(0.5 * length, 4): "middle", round(length, 4): "grasp"}
             assert seg.pivot_m in where
             assert lab.label in ("turn", "walk_turn")  # the ground-truth primitive stays a turn
+            # X side-steps at w d about a pivot: no faster than the side-step range's top.
+            assert abs(seg.velocity[2]) * seg.pivot_m <= 0.2 + 1e-3
             if episode.parameters["room.kind"] == "open":
                 seen.add(where[seg.pivot_m])
             else:

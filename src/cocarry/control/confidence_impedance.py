@@ -126,7 +126,9 @@ class ImpedanceSample:
     tank_j: float
     storage_j: float
     port_work_j: float
-    #: Energy of the supervisor's changes of the command the tank could not pay (so far) [J].
+    #: R: energy absorbed and not kept by the tank, less what paid the supervisor [J].
+    reserve_j: float = 0.0
+    #: U: energy of the supervisor's changes of the command nothing could pay (so far) [J].
     supervisor_unpaid_j: float = 0.0
 
 
@@ -323,6 +325,7 @@ class ConfidenceImpedance:
                 self.tank.energy_j,
                 self.storage(error),
                 self.port_work_j,
+                self.tank.reserve_j,
                 self.tank.supervisor_unpaid_j,
             )
         )

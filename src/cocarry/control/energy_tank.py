@@ -5,18 +5,20 @@ Storage of the admittance (3) about its desired trajectory, per axis, with e = X
 energy the robot gives the object through the port (F', de) is bounded by the decrease of S
 (passive). Two things break that balance: a change of K changes S by ``1/2 dK e^2`` without
 any work at the port, and the safety supervisor, which changes the command after the law
-(its speed, acceleration and reach limits, the faded force of a bumpless start, held forces):
-the hands then do not move as (3) says, and the balance is off by what the change did.
+(its speed, acceleration and reach limits, the faded force of a bumpless start): the hands
+then do not move as (3) says, and the balance is off by what the change did.
 
-The tank's level is kept as the energy left in the budget: it takes in a share of the power
-the damping dissipates, pays for every rise of K, and pays (or is credited) every tick the
-part of the measured port power and storage change that the law's own balance does not
-explain (:meth:`EnergyTank.draw`: the supervisor's change of the command, and the
-discretisation). K may only rise as far as the tank can pay, and when a supervisor's change
-draws the tank below its floor, K is lowered until the storage it releases refills it. So
-``W + S + T`` never grows and T never goes below its floor: the energy the robot gives through
-the port never exceeds ``S(0) + T(0)`` (docs/control.md, "Beyond the paper", gives the proof
-sketch).
+Everything the damping dissipated is metered: the share ``intake`` refills the tank T (which
+pays every rise of K; K may only rise as far as T can pay), the rest, and what T spills when
+full, goes to a reserve R of energy the robot has absorbed and not kept. What the measured
+port power and storage change show beyond the law's own balance (:meth:`EnergyTank.draw`:
+the supervisor's changes, and the discretisation) is paid from R, then from T; when T would
+go below its floor, K is lowered until the storage it releases refills it, and what even that
+cannot pay of a supervisor's change is booked as the supervisor's (``supervisor_unpaid_j``,
+U). So ``W + S + T + R = S(0) + T(0) + U`` at every tick, with T >= floor and R >= 0: the
+energy the robot gives through the port never exceeds ``S(0) + T(0)``, unless the
+supervisor's own limits gave more than all the energy absorbed so far (docs/control.md,
+"Beyond the paper", gives the proof sketch).
 """
 
 from __future__ import annotations
@@ -62,7 +64,10 @@ class EnergyTank:
             )
         self.params = params
         self.energy_j = params.initial_j
-        #: Energy the tank could not take in because it was full, [J] (it is dissipated).
+        #: R: energy dissipated that the tank did not keep (the share beyond ``intake``, what
+        #: it spilled when full), less what paid for the supervisor's changes, [J].
+        self.reserve_j = 0.0
+        #: Energy the tank could not take in because it was full, [J] (it went to R).
         self.spilled_j = 0.0
         self.refused_j = 0.0
         #: Energy drawn by what the law's balance does not explain (the supervisor's changes
@@ -70,8 +75,8 @@ class EnergyTank:
         self.drawn_j = 0.0
         #: Storage released by lowering K below the schedule's wish to refill the tank, [J].
         self.released_j = 0.0
-        #: Energy the safety supervisor's changes of the command put into the account that
-        #: neither the tank nor the storage could pay, [J] (booked, not drawn from the tank).
+        #: U: energy the safety supervisor's changes of the command put into the account that
+        #: neither R, nor the tank, nor the storage could pay, [J].
         self.supervisor_unpaid_j = 0.0
         #: All the energy the supervisor's changes put into the account (paid or not) [J].
         self.supervisor_drawn_j = 0.0
@@ -81,19 +86,27 @@ class EnergyTank:
         self._supervisor_draw = 0.0
 
     def _take(self, energy_j: float) -> None:
-        """Add ``energy_j`` >= 0, spilling what exceeds the capacity."""
+        """Add ``energy_j`` >= 0, spilling what exceeds the capacity into R."""
         room = self.params.capacity_j - self.energy_j
         taken = min(energy_j, max(0.0, room))
         self.energy_j += taken
         self.spilled_j += energy_j - taken
+        self.reserve_j += energy_j - taken
+
+    def _dissipated(self, energy_j: float) -> None:
+        """``energy_j`` >= 0 dissipated: ``intake`` of it to the tank, the rest to R."""
+        share = self.params.intake * energy_j
+        self.reserve_j += energy_j - share
+        self._take(share)
 
     def charge(self, dissipated_j: float) -> None:
-        """Take in ``intake`` of the energy the damping dissipated over a tick."""
-        self._take(self.params.intake * max(0.0, dissipated_j))
+        """Take in ``intake`` of the energy the damping dissipated over a tick (the rest: R)."""
+        self._dissipated(max(0.0, dissipated_j))
 
     def draw(self, energy_j: float, supervisor: bool = False) -> None:
-        """Pay ``energy_j`` that entered the account outside the law's balance (> 0); of what
-        left it (< 0: dissipated beyond the estimate), take in ``intake`` as of dissipation.
+        """Pay ``energy_j`` that entered the account outside the law's balance (> 0), from R
+        first, then from the tank; what left it (< 0: dissipated beyond the estimate) is
+        taken in as dissipation.
 
         The level may go below the floor here; the next :meth:`limit_stiffness` restores it
         from the storage, and what it cannot restore of a draw made ``supervisor`` (the safety
@@ -101,24 +114,27 @@ class EnergyTank:
         :attr:`supervisor_unpaid_j` instead of leaving the tank below its floor.
         """
         self.drawn_j += energy_j
-        if energy_j >= 0.0:
-            if supervisor:
-                self.supervisor_drawn_j += energy_j
-            self.energy_j -= energy_j
-            self._supervisor_draw = energy_j if supervisor else 0.0
-        else:
-            self._take(-self.params.intake * energy_j)
-            self._supervisor_draw = 0.0
+        self._supervisor_draw = 0.0
+        if energy_j < 0.0:
+            self._dissipated(-energy_j)
+            return
+        if supervisor:
+            self.supervisor_drawn_j += energy_j
+        from_reserve = min(energy_j, self.reserve_j)
+        self.reserve_j -= from_reserve
+        rest = energy_j - from_reserve
+        self.energy_j -= rest
+        self._supervisor_draw = rest if supervisor else 0.0
 
     def limit_stiffness(
         self, k_now: Vector, k_wanted: Vector, error: Vector, lowerable: Vector | None = None
     ) -> Vector:
         """The stiffness the tank can pay for: rises are scaled down to what it holds.
 
-        Lowering K releases ``1/2 |dK| e^2`` back into the tank (up to its capacity). When the
-        tank is below its floor even so (a supervisor's change drew it), the stiffness of the
-        ``lowerable`` axes (default: all) is lowered further, by one fraction on all of them,
-        until the storage released refills the tank to its floor, K = 0 at most.
+        Lowering K releases ``1/2 |dK| e^2`` back into the tank (beyond its capacity: into
+        R). When the tank is below its floor even so (a draw emptied it), the stiffness of
+        the ``lowerable`` axes (default: all) is lowered further, by one fraction on all of
+        them, until the storage released refills the tank to its floor, K = 0 at most.
         """
         k_now = np.asarray(k_now, dtype=float)
         k_wanted = np.asarray(k_wanted, dtype=float)
@@ -150,5 +166,10 @@ class EnergyTank:
             energy += booked
             self.deficit_j = max(self.deficit_j, self.params.floor_j - energy)
         self._supervisor_draw = 0.0
-        self.energy_j = min(self.params.capacity_j, energy)
+        over = energy - self.params.capacity_j
+        if over > 0.0:
+            self.spilled_j += over
+            self.reserve_j += over
+            energy = self.params.capacity_j
+        self.energy_j = energy
         return k

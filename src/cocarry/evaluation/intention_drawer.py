@@ -125,6 +125,14 @@ class ScriptBuilder:
         where = int(self.rng.choice(3, p=w / w.sum()))
         return (0.0, 0.5, 1.0)[where] * self.table_length_m
 
+    def pivot_rate(self, rate: float, pivot_m: float) -> float:
+        """The turn rate about a pivot ``pivot_m`` ahead of X: X then moves sideways at
+        ``rate x pivot_m``, kept within the side-step range's top (a partner pivoting about
+        their grasp turns no faster than the robot can side-step around them)."""
+        if pivot_m == 0.0:
+            return rate
+        return min(rate, round(self.ranges.side_speed_m_s[1] / abs(pivot_m), DECIMALS))
+
     def stop(self, bounds: Range | None = None) -> None:
         self.add("stop", (0.0, 0.0, 0.0), uniform(self.rng, bounds or self.ranges.stop_s))
 
@@ -163,7 +171,9 @@ def draw_move(b: ScriptBuilder, kind: str) -> None:
         rate = uniform(rng, r.turn_rate_rad_s)
         angle = math.radians(uniform(rng, r.turn_angle_deg))
         sign = _sign(rng)
-        b.add(kind, (0.0, 0.0, sign * rate), angle / rate, pivot_m=b.pivot())
+        pivot = b.pivot()
+        rate = b.pivot_rate(rate, pivot)
+        b.add(kind, (0.0, 0.0, sign * rate), angle / rate, pivot_m=pivot)
     elif kind == "curve":
         draw_curve(b, uniform(rng, r.curve_radius_m), math.radians(uniform(rng, r.curve_angle_deg)))
     elif kind == "diagonal":
@@ -203,9 +213,14 @@ def draw_curve(
     low, high = r.walk_speed_m_s
     speed = min(max(rate * radius_m, low), high)
     rate = speed / radius_m
-    duration = min(angle_rad / rate, LONGEST_CURVE_S)
     turn_sign = _sign(rng) if sign is None else sign
-    b.add("curve", (speed, 0.0, turn_sign * rate), duration, pivot_m=b.pivot())
+    pivot = b.pivot()
+    if pivot != 0.0 and b.pivot_rate(rate, pivot) < rate:
+        # About a pivot, X side-steps at rate x pivot: no faster than a side step.
+        rate = b.pivot_rate(rate, pivot)
+        speed = rate * radius_m
+    duration = min(angle_rad / rate, LONGEST_CURVE_S)
+    b.add("curve", (speed, 0.0, turn_sign * rate), duration, pivot_m=pivot)
 
 
 def draw_script(

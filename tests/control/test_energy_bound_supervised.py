@@ -81,6 +81,8 @@ def test_the_bound_holds_with_the_supervisor_under_random_partners_and_faults(in
         "sensor_spike" if "spike" in faults else "sensor_bias"
     ].episodes
     assert min(s.damping[0] for s in schedule.trace) < 0.8 * 85.0
+    # Whatever the supervisor's changes cost was paid (absorbed energy, tank, storage).
+    assert schedule.tank.supervisor_unpaid_j == 0.0
 
 
 @pytest.mark.parametrize("index", [12, 43])

@@ -107,6 +107,44 @@ def test_humanoid_safety_parameters_reject_a_release_above_the_limit() -> None:
         HumanoidSafetyParameters.from_dict({"force_limit_n": 50.0, "force_release_n": 60.0})
 
 
+def test_the_humanoid_reach_can_replace_the_scenarios() -> None:
+    from cocarry.errors import InvalidParameter
+    from cocarry.simulation.mujoco.mujoco_parameters import HumanoidSafetyParameters
+    from cocarry.simulation.mujoco.mujoco_simulator import humanoid_safety
+
+    scenario = load_scenario("straight_walk")
+    limits = HumanoidSafetyParameters(reach_free_m=0.45, reach_max_m=0.52)
+    supervised = humanoid_safety(scenario.safety, True, limits)
+    assert (supervised.reach_free_m, supervised.reach_max_m) == (0.45, 0.52)
+    kept = humanoid_safety(scenario.safety, True, HumanoidSafetyParameters(reach_free_m=None))
+    assert kept.reach_free_m == scenario.safety.reach_free_m
+    with pytest.raises(InvalidParameter, match="reach_max_m"):
+        HumanoidSafetyParameters.from_dict({"reach_free_m": 0.6, "reach_max_m": 0.5})
+
+
+def test_the_legs_limits_fed_back_are_the_humanoids_own() -> None:
+    # the supervisor bounds Xd by what the legs can follow and the adaptive follower plans
+    # within them: on the humanoid these are TALOS's generator's limits, not the scenario's
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+
+    base = MujocoSimulatorParameters()
+    walking = dataclasses.replace(
+        base.walking, max_forward_velocity_m_s=0.42, max_backward_velocity_m_s=0.21
+    )
+    sim = MujocoSimulator(
+        short("straight_walk", 0.1), parameters=dataclasses.replace(base, walking=walking)
+    )
+    legs = sim.carry_scenario.walking.pattern_generator
+    assert legs.velocity_limits() == sim.walking.params.velocity_limits()
+    assert sim.walking.params.max_forward_velocity_m_s == 0.42
+    safety = sim.controller.safety
+    assert safety is not None
+    limiter = safety.desired_limiter
+    margin = sim.carry_scenario.safety.walking_margin
+    assert limiter.forward == pytest.approx(margin * 0.42)
+    assert limiter.backward == pytest.approx(margin * 0.21)
+
+
 def test_the_walking_generator_gets_the_models_hip_yaw_range() -> None:
     from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
     from cocarry.simulation.mujoco.mujoco_simulator import hip_yaw_range

@@ -382,8 +382,30 @@ class HumanoidSafetyParameters(Parameters):
         gt=0.0,
         le=200.0,
     )
+    reach_free_m: float | None = param(
+        None,
+        "m",
+        "X farther than this from the CoM: its outward motion is slowed (None: the scenario's)",
+        gt=0.1,
+        le=2.0,
+    )
+    reach_max_m: float | None = param(
+        None,
+        "m",
+        "X never moves outward beyond this distance from the CoM (None: the scenario's)",
+        gt=0.1,
+        le=2.0,
+    )
 
     def validate(self) -> None:
+        if (
+            self.reach_free_m is not None
+            and self.reach_max_m is not None
+            and self.reach_max_m <= self.reach_free_m
+        ):
+            raise InvalidParameter(
+                "reach_max_m", self.reach_max_m, f"> reach_free_m = {self.reach_free_m}"
+            )
         if self.force_release_n >= self.force_limit_n:
             raise InvalidParameter(
                 "force_release_n", self.force_release_n, f"< force_limit_n = {self.force_limit_n}"

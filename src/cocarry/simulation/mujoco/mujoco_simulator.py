@@ -96,8 +96,14 @@ def humanoid_safety(
     if not supervised:
         log.warning("mujoco backend: the safety supervisor is off on the humanoid (supervised)")
         return dataclasses.replace(safety, enabled=False)
+    reach = {
+        name: value
+        for name in ("reach_free_m", "reach_max_m")
+        if (value := getattr(limits, name)) is not None
+    }
     return dataclasses.replace(
         safety,
+        **reach,
         step_threshold_n=limits.step_threshold_n,
         max_acceleration_m_s2=limits.max_acceleration_m_s2,
         max_yaw_acceleration_rad_s2=limits.max_yaw_acceleration_rad_s2,
@@ -208,11 +214,23 @@ class MujocoSimulator(SimulationHost):
             if scenario.has_partner
             else scenario.control
         )
+        # walking: the pattern generator starts where the robot stands
+        com = host.ik.current_targets().com_world.copy()
+        self._com_height_m = float(com[2])
+        walking = dataclasses.replace(p.walking, com_height_m=self._com_height_m)
+        if p.hip_yaw_from_model:
+            inward, outward = hip_yaw_range(host.robot)
+            walking = dataclasses.replace(
+                walking, hip_yaw_inward_max_rad=inward, hip_yaw_outward_max_rad=outward
+            )
         self.carry_scenario = dataclasses.replace(
             scenario,
             table=dataclasses.replace(table, height_m=carry_height),
             safety=humanoid_safety(scenario.safety, p.supervised, p.safety),
             control=control,
+            # the legs' limits fed back to Xd (the supervisor) and to the adaptive follower
+            # are this robot's own generator's, not the scenario's (the dyad's legs)
+            walking=dataclasses.replace(scenario.walking, pattern_generator=walking),
         )
         self.intention = build_intention(self.carry_scenario) if scenario.has_partner else None
         self.controller = build_controller(self.carry_scenario, self.intention, self.follower)
@@ -245,15 +263,6 @@ class MujocoSimulator(SimulationHost):
         else:
             self.partner = None
 
-        # walking: the pattern generator starts where the robot stands
-        com = host.ik.current_targets().com_world.copy()
-        self._com_height_m = float(com[2])
-        walking = dataclasses.replace(p.walking, com_height_m=self._com_height_m)
-        if p.hip_yaw_from_model:
-            inward, outward = hip_yaw_range(host.robot)
-            walking = dataclasses.replace(
-                walking, hip_yaw_inward_max_rad=inward, hip_yaw_outward_max_rad=outward
-            )
         self.walking = WalkingPatternGenerator(
             walking,
             self.period_s,

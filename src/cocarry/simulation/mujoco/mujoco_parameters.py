@@ -101,7 +101,12 @@ class WholeBodyIkParameters(Parameters):
     foot_position_cost: float = param(1000.0, "1/m", "Feet position task cost", gt=0.0)
     foot_orientation_cost: float = param(1000.0, "1/rad", "Feet orientation task cost", gt=0.0)
     com_cost: tuple[float, float, float] = param(
-        (200.0, 200.0, 20.0), "1/m", "CoM task cost per world axis", ge=0.0
+        (200.0, 200.0, 200.0),
+        "1/m",
+        "CoM task cost per world axis; with 20 on z the hands' task (50) lowered the body to "
+        "reach X (the pelvis 9 cm down), the legs then re-extended fast enough to unload the "
+        "stance foot, which slid 12 cm, and the robot fell (turn_in_place seed 5, measured)",
+        ge=0.0,
     )
     hand_position_cost: float = param(50.0, "1/m", "Hands position task cost", gt=0.0)
     hand_orientation_cost: float = param(5.0, "1/rad", "Hands orientation task cost", ge=0.0)

@@ -274,15 +274,15 @@ def test_render_a_few_frames(tmp_path) -> None:
 # slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
 # benchmarks/audit_mujoco.py
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
-# Known failures of the supervised humanoid (docs/mujoco.md): strict, so that a fix shows.
-# The audit over seeds 0-7 (benchmarks/audit_mujoco.py) has the rest. stop_and_go seed 5
-# (the robot fell at 26.3 s) passes since the IK holds the body's height (issue 11, fourth
-# pass); the two below fail since then.
-KNOWN_FAILURES: dict[tuple[str, int], str] = {
-    ("stop_and_go", 1): "seed 6: no fall, but X 0.114 m from the hands (with the body's height "
-    "held by the IK; before: passed)",
-    ("turn_in_place", 1): "seed 4: no fall, but X 0.25 m from the hands in the turn (with the "
-    "body's height held by the IK; before: passed)",
+# Known failures of the supervised humanoid with the cues held over footfalls (issue 11,
+# third pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
+# (benchmarks/audit_mujoco.py) has the rest. With the IK holding the body's height
+# (``com_cost`` 200 on z, not the default) this one passes and stop_and_go seed 6 and
+# turn_in_place seed 4 miss the 0.1 m gap (issue 11, fourth pass).
+KNOWN_FAILURES = {
+    ("stop_and_go", 0): "seed 5: the robot falls at 26.3 s: the follower reads a forward walk "
+    "in the stop just before the partner walks backward, the body still moves forward and X "
+    "closes on it",
 }
 
 

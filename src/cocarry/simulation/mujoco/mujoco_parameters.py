@@ -101,11 +101,14 @@ class WholeBodyIkParameters(Parameters):
     foot_position_cost: float = param(1000.0, "1/m", "Feet position task cost", gt=0.0)
     foot_orientation_cost: float = param(1000.0, "1/rad", "Feet orientation task cost", gt=0.0)
     com_cost: tuple[float, float, float] = param(
-        (200.0, 200.0, 200.0),
+        (200.0, 200.0, 20.0),
         "1/m",
-        "CoM task cost per world axis; with 20 on z the hands' task (50) lowered the body to "
-        "reach X (the pelvis 9 cm down), the legs then re-extended fast enough to unload the "
-        "stance foot, which slid 12 cm, and the robot fell (turn_in_place seed 5, measured)",
+        "CoM task cost per world axis. With 20 on z the hands' task (50) can lower the body to "
+        "reach X (the pelvis 9 cm down), and the legs' re-extension unloaded the stance foot, "
+        "which slid 12 cm, and the robot fell (turn_in_place seed 5, measured); 200 on z "
+        "holds the height: no fall in the audit's three falls and seeds 0-3, but larger gaps "
+        "in turns, less standing at the end and a 0.5 Hz table-inertia reading of 14.3 kg for "
+        "10.9 (measured, docs/mujoco.md): not the default",
         ge=0.0,
     )
     hand_position_cost: float = param(50.0, "1/m", "Hands position task cost", gt=0.0)

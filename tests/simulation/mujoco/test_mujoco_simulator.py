@@ -107,6 +107,44 @@ def test_humanoid_safety_parameters_reject_a_release_above_the_limit() -> None:
         HumanoidSafetyParameters.from_dict({"force_limit_n": 50.0, "force_release_n": 60.0})
 
 
+def test_the_humanoid_reach_can_replace_the_scenarios() -> None:
+    from cocarry.errors import InvalidParameter
+    from cocarry.simulation.mujoco.mujoco_parameters import HumanoidSafetyParameters
+    from cocarry.simulation.mujoco.mujoco_simulator import humanoid_safety
+
+    scenario = load_scenario("straight_walk")
+    limits = HumanoidSafetyParameters(reach_free_m=0.45, reach_max_m=0.52)
+    supervised = humanoid_safety(scenario.safety, True, limits)
+    assert (supervised.reach_free_m, supervised.reach_max_m) == (0.45, 0.52)
+    kept = humanoid_safety(scenario.safety, True, HumanoidSafetyParameters(reach_free_m=None))
+    assert kept.reach_free_m == scenario.safety.reach_free_m
+    with pytest.raises(InvalidParameter, match="reach_max_m"):
+        HumanoidSafetyParameters.from_dict({"reach_free_m": 0.6, "reach_max_m": 0.5})
+
+
+def test_the_legs_limits_fed_back_are_the_humanoids_own() -> None:
+    # the supervisor bounds Xd by what the legs can follow and the adaptive follower plans
+    # within them: on the humanoid these are TALOS's generator's limits, not the scenario's
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+
+    base = MujocoSimulatorParameters()
+    walking = dataclasses.replace(
+        base.walking, max_forward_velocity_m_s=0.42, max_backward_velocity_m_s=0.21
+    )
+    sim = MujocoSimulator(
+        short("straight_walk", 0.1), parameters=dataclasses.replace(base, walking=walking)
+    )
+    legs = sim.carry_scenario.walking.pattern_generator
+    assert legs.velocity_limits() == sim.walking.params.velocity_limits()
+    assert sim.walking.params.max_forward_velocity_m_s == 0.42
+    safety = sim.controller.safety
+    assert safety is not None
+    limiter = safety.desired_limiter
+    margin = sim.carry_scenario.safety.walking_margin
+    assert limiter.forward == pytest.approx(margin * 0.42)
+    assert limiter.backward == pytest.approx(margin * 0.21)
+
+
 def test_the_walking_generator_gets_the_models_hip_yaw_range() -> None:
     from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
     from cocarry.simulation.mujoco.mujoco_simulator import hip_yaw_range
@@ -238,7 +276,9 @@ def test_render_a_few_frames(tmp_path) -> None:
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
 # Known failures of the supervised humanoid with the cues held over footfalls (issue 11,
 # third pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
-# (benchmarks/audit_mujoco.py) has the rest.
+# (benchmarks/audit_mujoco.py) has the rest. With the IK holding the body's height
+# (``com_cost`` 200 on z, not the default) this one passes and stop_and_go seed 6 and
+# turn_in_place seed 4 miss the 0.1 m gap (issue 11, fourth pass).
 KNOWN_FAILURES = {
     ("stop_and_go", 0): "seed 5: the robot falls at 26.3 s: the follower reads a forward walk "
     "in the stop just before the partner walks backward, the body still moves forward and X "

@@ -102,7 +102,15 @@ class WholeBodyIkParameters(Parameters):
     foot_position_cost: float = param(1000.0, "1/m", "Feet position task cost", gt=0.0)
     foot_orientation_cost: float = param(1000.0, "1/rad", "Feet orientation task cost", gt=0.0)
     com_cost: tuple[float, float, float] = param(
-        (200.0, 200.0, 20.0), "1/m", "CoM task cost per world axis", ge=0.0
+        (200.0, 200.0, 20.0),
+        "1/m",
+        "CoM task cost per world axis. With 20 on z the hands' task (50) can lower the body to "
+        "reach X (the pelvis 9 cm down), and the legs' re-extension unloaded the stance foot, "
+        "which slid 12 cm, and the robot fell (turn_in_place seed 5, measured); 200 on z "
+        "holds the height: no fall in the audit's three falls and seeds 0-3, but larger gaps "
+        "in turns, less standing at the end and a 0.5 Hz table-inertia reading of 14.3 kg for "
+        "10.9 (measured, docs/mujoco.md): not the default",
+        ge=0.0,
     )
     hand_position_cost: float = param(50.0, "1/m", "Hands position task cost", gt=0.0)
     hand_orientation_cost: float = param(5.0, "1/rad", "Hands orientation task cost", ge=0.0)
@@ -383,8 +391,30 @@ class HumanoidSafetyParameters(Parameters):
         gt=0.0,
         le=200.0,
     )
+    reach_free_m: float | None = param(
+        None,
+        "m",
+        "X farther than this from the CoM: its outward motion is slowed (None: the scenario's)",
+        gt=0.1,
+        le=2.0,
+    )
+    reach_max_m: float | None = param(
+        None,
+        "m",
+        "X never moves outward beyond this distance from the CoM (None: the scenario's)",
+        gt=0.1,
+        le=2.0,
+    )
 
     def validate(self) -> None:
+        if (
+            self.reach_free_m is not None
+            and self.reach_max_m is not None
+            and self.reach_max_m <= self.reach_free_m
+        ):
+            raise InvalidParameter(
+                "reach_max_m", self.reach_max_m, f"> reach_free_m = {self.reach_free_m}"
+            )
         if self.force_release_n >= self.force_limit_n:
             raise InvalidParameter(
                 "force_release_n", self.force_release_n, f"< force_limit_n = {self.force_limit_n}"

@@ -4,6 +4,7 @@ scenarios and the manifest, so a resume cannot mix the two."""
 from __future__ import annotations
 
 import json
+import logging
 from pathlib import Path
 
 import pytest
@@ -41,7 +42,10 @@ def test_safety_off_runs_the_papers_scheme_and_is_recorded(tmp_path: Path) -> No
         quiet=True,
         safety=False,
     )
+    level = logging.getLogger("cocarry").level
     evaluate(config)
+    # run in this process, the episodes leave the caller's logging as it was
+    assert logging.getLogger("cocarry").level == level
     (scenario_file,) = (out / "scenarios").glob("*.toml")
     assert load_scenario(scenario_file).safety.enabled is False
     assert json.loads((out / "evaluation.json").read_text())["safety"] is False

@@ -69,9 +69,18 @@ class EpisodeTask:
 def run_task(task: EpisodeTask) -> dict[str, Any]:
     """Simulate the task and return its row; a run that fails with a cocarry error is a row
     with ``success = False`` and the error in ``failure``."""
+    logger = logging.getLogger("cocarry")
+    level = logger.level
+    logger.setLevel(task.log_level)
+    try:
+        return _run_task(task)
+    finally:
+        logger.setLevel(level)  # a task run in the caller's process leaves its logging as it was
+
+
+def _run_task(task: EpisodeTask) -> dict[str, Any]:
     from cocarry.runner import simulate
 
-    logging.getLogger("cocarry").setLevel(task.log_level)
     wall, cpu = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {
         "episode": task.index,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,6 +19,9 @@ from cocarry.walking.walking_parameters import WalkingParameters
 FloatArray = NDArray[np.float64]
 
 _STANDING_PHASES = (TimingPhase.STANDING, TimingPhase.STARTING)
+#: The balance slack of a hard solve (read-only, shared).
+_NO_SLACK = np.zeros(2)
+_NO_SLACK.flags.writeable = False
 
 
 @dataclass(frozen=True)
@@ -28,7 +31,8 @@ class WalkingQP:
     ``U = [jerk_x (N), jerk_y (N), foot_x (m), foot_y (m)]``. ``H`` and ``A`` are read-only:
     they are cached and may be shared with the QPs of other samples. ``clearance_rows`` is the
     range [start, stop) of the rows that keep a variable lift-off foot clear of its swing's
-    support foot.
+    support foot; the first ``zmp_rows`` rows bound the ZMP, the last two the capture point
+    of t_N.
     """
 
     H: FloatArray
@@ -38,6 +42,7 @@ class WalkingQP:
     upper: FloatArray
     n_footsteps: int
     clearance_rows: tuple[int, int] = (0, 0)
+    zmp_rows: int = 0
 
 
 #: Constraint matrices kept (one per support pattern and yaws; cleared when full).
@@ -104,6 +109,9 @@ class MPCSolution:
         solve_time_s: Time spent in the solver [s].
         clearance_relaxed: The QP was infeasible with the lift-off clearance rows and was
             solved without them.
+        balance_slack_m: (2,) how far the planned ZMP may lie beyond its margin-reduced
+            polygons and the capture point of t_N beyond its bound [m], when the sample was
+            solved with those bounds soft (``solve(soft_balance=True)``); zeros otherwise.
     """
 
     success: bool
@@ -116,6 +124,38 @@ class MPCSolution:
     build_time_s: float
     solve_time_s: float
     clearance_relaxed: bool = False
+    balance_slack_m: FloatArray = field(default_factory=lambda: _NO_SLACK)
+
+
+def _soft_balance(qp: WalkingQP, weight: float, zmp_slack_max: float) -> WalkingQP:
+    """``qp`` with its balance rows made soft: the recovery QP of an infeasible sample.
+
+    Two slack variables [m] are appended: ``s_z`` widens every ZMP polygon by the same
+    distance, up to ``zmp_slack_max`` (the security margin: the ZMP may use it but never
+    leaves the feet), and ``s_c`` widens the bound on the capture point of t_N. The cost
+    gains ``weight/2 (s_z^2 + s_c^2)``, so the solution is the hard one whenever that exists,
+    and otherwise the plan that stays nearest to the bounds that the step constraints allow.
+    A two-sided row ``lower <= a U <= upper`` becomes ``a U - s <= upper`` and, appended,
+    ``a U + s >= lower``; the row indices of ``qp`` keep their meaning.
+    """
+    n, rows, z = qp.g.shape[0], qp.A.shape[0], qp.zmp_rows
+    soft = np.concatenate([np.arange(z), [rows - 2, rows - 1]])
+    column = np.where(soft < z, n, n + 1)
+    k = soft.shape[0]
+    A = np.zeros((rows + k + 2, n + 2))
+    A[:rows, :n] = qp.A
+    A[soft, column] = -1.0
+    A[rows : rows + k, :n] = qp.A[soft]
+    A[rows + np.arange(k), column] = 1.0
+    A[rows + k, n] = A[rows + k + 1, n + 1] = 1.0
+    lower = np.concatenate([qp.lower, qp.lower[soft], [0.0, 0.0]])
+    upper = np.concatenate([qp.upper, np.full(k, INFINITY), [zmp_slack_max, INFINITY]])
+    lower[soft] = -INFINITY
+    H = np.zeros((n + 2, n + 2))
+    H[:n, :n] = qp.H
+    H[n, n] = H[n + 1, n + 1] = weight
+    g = np.concatenate([qp.g, np.zeros(2)])
+    return WalkingQP(H, g, A, lower, upper, qp.n_footsteps, qp.clearance_rows, z)
 
 
 class WalkingMPC:
@@ -562,7 +602,14 @@ class WalkingMPC:
         lower[row], upper[row] = bx[0] - cu, bx[1] - cu
         lower[row + 1], upper[row + 1] = by[0] - cv, by[1] - cv
         return WalkingQP(
-            H, g, A, lower, upper, m, (clearance_start, clearance_start + len(cm.liftoff))
+            H,
+            g,
+            A,
+            lower,
+            upper,
+            m,
+            (clearance_start, clearance_start + len(cm.liftoff)),
+            2 * cm.n_zmp,
         )
 
     def _warm_start(self, preview: SupportPreview) -> FloatArray | None:
@@ -588,15 +635,24 @@ class WalkingMPC:
         com_y: FloatArray,
         preview: SupportPreview,
         reference_velocity_world: FloatArray,
+        soft_balance: bool = False,
     ) -> MPCSolution:
         """Build and solve this sample's QP, warm-started from the previous solution.
 
         Never raises on a numerical failure: ``success`` is False and the caller keeps its
-        last feasible plan.
+        last feasible plan. With ``soft_balance`` the ZMP and capture-point bounds are soft
+        (``_soft_balance``, weighted by ``recovery_slack_weight``, the ZMP's slack capped at
+        the security margin): the caller's recovery when the hard QP is infeasible.
         """
         t0 = time.perf_counter()
         qp = self.build(com_x, com_y, preview, reference_velocity_world)
         warm = self._warm_start(preview)
+        if soft_balance:
+            p = self.params
+            margin = min(p.zmp_margin_x_m, p.zmp_margin_y_m)
+            qp = _soft_balance(qp, p.recovery_slack_weight, margin)
+            if warm is not None:
+                warm = np.concatenate([warm, np.zeros(2)])
         t1 = time.perf_counter()
         result = self.solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, warm)
         start, stop = qp.clearance_rows
@@ -607,12 +663,14 @@ class WalkingMPC:
             # overlap on the ground (the landing rows stay), only in the air.
             lower = qp.lower.copy()
             lower[start:stop] = -INFINITY
-            qp = WalkingQP(qp.H, qp.g, qp.A, lower, qp.upper, qp.n_footsteps, (0, 0))
+            qp = replace(qp, lower=lower, clearance_rows=(0, 0))
             result = self.solver.solve(qp.H, qp.g, qp.A, qp.lower, qp.upper, warm)
             relaxed = result.success
         t2 = time.perf_counter()
         N, m = self.N, qp.n_footsteps
         U = result.x
+        slack = U[2 * N + 2 * m :].copy() if soft_balance else _NO_SLACK
+        U = U[: 2 * N + 2 * m]
         jerk = U[: 2 * N].reshape(2, N).T
         f = U[2 * N :].reshape(2, m).T
         fh_var = preview.foothold_var[2:]
@@ -643,6 +701,7 @@ class WalkingMPC:
             build_time_s=t1 - t0,
             solve_time_s=t2 - t1,
             clearance_relaxed=relaxed,
+            balance_slack_m=slack,
         )
         self.last_qp, self.last_warm_start, self.last_solution = qp, warm, solution
         return solution

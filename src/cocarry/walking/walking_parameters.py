@@ -135,6 +135,16 @@ class WalkingParameters(Parameters):
         "daqp", "-", "dense QP solver", choices=("daqp", "proxsuite", "quadprog")
     )
     qp_iteration_limit: int = param(1000, "-", "active-set iteration limit per solve", ge=1)
+    recovery_slack_weight: float = param(
+        1e4,
+        "1/m^2",
+        "when a sample's QP is infeasible even after its stop was deferred, it is solved again "
+        "with its balance bounds soft (the ZMP polygons widened by up to the security margin, "
+        "the capture point's bound at t_N), the widening costing this per m^2; 0: no "
+        "recovery, the generator keeps its last plan and the legs stop (the behaviour before "
+        "session 7)",
+        ge=0,
+    )
 
     def validate(self) -> None:
         T = self.sampling_period_s

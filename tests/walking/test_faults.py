@@ -13,6 +13,8 @@ from cocarry.walking.qp_solver import DaqpSolver
 from walking.walking_helpers import run, signed_distance_inside, support_hull
 
 PARAMS = WalkingParameters()
+#: Without the soft balance recovery: a failed solve goes straight to the stored plan.
+NO_RECOVERY = WalkingParameters(recovery_slack_weight=0.0)
 
 
 class FlakySolver(QPSolver):
@@ -63,7 +65,7 @@ def test_failed_solve_keeps_last_plan_stops_and_logs(nan, caplog) -> None:  # ty
     caplog.set_level(logging.WARNING, logger="cocarry.walking")
     # Solves come in pairs (orientation QP, then MPC) while walking; fail a few MPC solves.
     solver = FlakySolver(fail_on={61, 63, 65}, nan=nan)
-    gen = WalkingPatternGenerator(PARAMS, solver=solver)
+    gen = WalkingPatternGenerator(NO_RECOVERY, solver=solver)
     r = run([(0.3, 0.0, 0.0)] * round(12.0 / 0.005), generator=gen)
     assert gen.failures >= 1
     assert any(s.safe_stop for s in r.states)
@@ -77,6 +79,22 @@ def test_failed_solve_keeps_last_plan_stops_and_logs(nan, caplog) -> None:  # ty
     assert sum("walking MPC failed" in m for m in messages) == 1
     assert sum("recovered" in m for m in messages) == 1
     # Balance is kept through the fallback on the stored plan.
+    for state in r.states:
+        assert signed_distance_inside(state.zmp, support_hull(state, PARAMS, False)) > 0.0
+
+
+def test_a_failed_solve_is_retried_with_the_balance_bounds_soft(caplog) -> None:  # type: ignore[no-untyped-def]
+    # With the recovery on (the default), the failed MPC solve is solved again with the
+    # balance bounds soft; the retry succeeds, so the legs never stop.
+    caplog.set_level(logging.WARNING, logger="cocarry.walking")
+    solver = FlakySolver(fail_on={31})
+    gen = WalkingPatternGenerator(PARAMS, solver=solver)
+    r = run([(0.3, 0.0, 0.0)] * round(6.0 / 0.005), generator=gen)
+    assert gen.failures == 0
+    assert gen.balance_softenings == 1
+    assert not any(s.safe_stop for s in r.states)
+    messages = [rec.getMessage() for rec in caplog.records]
+    assert sum("balance bounds soft" in m for m in messages) == 1
     for state in r.states:
         assert signed_distance_inside(state.zmp, support_hull(state, PARAMS, False)) > 0.0
 

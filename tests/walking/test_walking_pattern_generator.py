@@ -34,6 +34,7 @@ def random_run(request):  # type: ignore[no-untyped-def]
 
 def test_no_qp_fails_over_random_velocity_steps_starts_and_stops(random_run) -> None:  # type: ignore[no-untyped-def]
     assert random_run.generator.failures == 0
+    assert random_run.generator.balance_softenings == 0  # every sample feasible hard
     assert random_run.generator.orientation_qp.hip_range_relaxations == 0
     assert not any(s.safe_stop for s in random_run.states)
     phases = {s.timing_phase for s in random_run.states}

@@ -141,6 +141,9 @@ class WalkingPatternGenerator:
         self.failures = 0
         #: Samples solved without the lift-off clearance rows (infeasible with them).
         self.clearance_relaxations = 0
+        #: Samples solved with the balance bounds soft (infeasible hard).
+        self.balance_softenings = 0
+        self._softening = False
         #: Touchdowns so far (a host re-synchronises its own frames on them).
         self.touchdowns = 0
         #: The foot of the last touchdown.
@@ -328,6 +331,7 @@ class WalkingPatternGenerator:
                     if attempt:
                         logger.info("stop deferred by %d step(s): earlier was infeasible", attempt)
                     self._accept(solution, preview)
+                    self._softening = False
                     if self.safe_stop and self.timing_state.phase is TimingPhase.STANDING:
                         self.safe_stop = False
                         logger.warning("walking MPC recovered: standing, references accepted again")
@@ -339,6 +343,8 @@ class WalkingPatternGenerator:
             deferred = replace(old, closing_step_min=closing + 1)
             self.timing_state = deferred
             self._enter(deferred, self.timing.following(deferred, walking), walking, reference)
+        if self._soft_balance_recovery(walking, reference):
+            return
         self.failures += 1
         self._last_status = f"failed: {status}"
         if not self.safe_stop:
@@ -352,6 +358,40 @@ class WalkingPatternGenerator:
             # The stored plan was made for other contacts (or is used up): replaying it would
             # carry the CoM away from the feet.
             self.jerk = self._emergency_jerk()
+
+    def _soft_balance_recovery(self, walking: bool, reference: tuple[float, float, float]) -> bool:
+        """Solve the last attempt again with the balance bounds soft (``WalkingMPC.solve``).
+
+        A sample can be infeasible when the state is already at the edge of what the bounds
+        allow (a fast motion stopped late, a stop deferred to its limit, a state left by the
+        hands' regulator at its speed limit): the ZMP rows of the first instants and the
+        capture point's bound at t_N cannot all hold. Rather than keep a stale plan and stop
+        the legs, the sample takes the plan nearest to those bounds, the ZMP using at most
+        its security margin (never leaving the feet); the receding horizon brings it back
+        within on later samples. Counted in ``balance_softenings``, logged once per episode
+        of softened samples.
+        """
+        weight = self.params.recovery_slack_weight
+        if weight <= 0:
+            return False
+        try:
+            solution, preview = self._solve(walking, reference, soft_balance=True)
+        except CocarryError:
+            return False
+        if not solution.success:
+            return False
+        if not self._softening:
+            z, c = (float(v) for v in solution.balance_slack_m)
+            logger.warning(
+                "walking MPC: infeasible, solved with its balance bounds soft (ZMP %.3f m into "
+                "its margin, capture point %.3f m beyond its bound)",
+                z,
+                c,
+            )
+        self._softening = True
+        self.balance_softenings += 1
+        self._accept(solution, preview)
+        return True
 
     def _closing_index(self, old: TimingState, preview: SupportPreview | None) -> int | None:
         """Step index at which a failed stop preview closes, None if it is not a stop."""
@@ -378,7 +418,7 @@ class WalkingPatternGenerator:
         )
 
     def _solve(
-        self, walking: bool, reference: tuple[float, float, float]
+        self, walking: bool, reference: tuple[float, float, float], soft_balance: bool = False
     ) -> tuple[MPCSolution, SupportPreview]:
         p = self.params
         N, T = p.horizon_samples, p.sampling_period_s
@@ -432,7 +472,7 @@ class WalkingPatternGenerator:
         vref = np.stack(
             [c * reference[0] - s * reference[1], s * reference[0] + c * reference[1]], 1
         )
-        solution = self.mpc.solve(self.com[0], self.com[1], preview, vref)
+        solution = self.mpc.solve(self.com[0], self.com[1], preview, vref, soft_balance)
         self._last = solution
         self.last_preview = preview
         return solution, preview

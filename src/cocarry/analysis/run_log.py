@@ -34,15 +34,26 @@ class RunRecorder:
     Args:
         numeric: Names of the numeric columns, in the order rows give them.
         text: Names of the text columns.
+        window_rows: Keep only about the last ``window_rows`` rows (between that and twice
+            that): for a host that reads only the latest rows and logs elsewhere (the live
+            app, whose runs last as long as the experimenter wants: the whole run kept in
+            memory grew by 10 MB a minute, and freeing it at a Reset held the interpreter
+            for milliseconds). None: every row (an offline run, whose log is this).
     """
 
     def __init__(
         self,
         numeric: Sequence[str] = NUMERIC_NAMES,
         text: Sequence[str] = TEXT_NAMES,
+        window_rows: int | None = None,
     ) -> None:
+        if window_rows is not None and window_rows < 1:
+            raise InvalidParameter("window_rows", window_rows, "an integer >= 1, or None")
         self.numeric = tuple(numeric)
         self.text = tuple(text)
+        self.window_rows = window_rows
+        #: Index of the oldest row still held (0 unless ``window_rows`` dropped older ones).
+        self.first_row = 0
         self._width = len(self.numeric)
         self._values = array("d")
         self._codes = array("h")
@@ -96,9 +107,17 @@ class RunRecorder:
             self._values.extend(padding)
         self._codes.fromlist(codes)
         self.rows += 1
+        if self.window_rows is not None and self.rows - self.first_row >= 2 * self.window_rows:
+            self._drop_oldest(self.rows - self.first_row - self.window_rows)
         if self.rows == self._next_call and self._listener is not None:
             self._next_call += self._listen_every
             self._listener()
+
+    def _drop_oldest(self, count: int) -> None:
+        """Forget the ``count`` oldest rows held (a windowed recorder)."""
+        del self._values[: count * self._width]
+        del self._codes[: count * len(self.text)]
+        self.first_row += count
 
     def _encode(self, texts: tuple[str, ...]) -> list[int]:
         """The codes of one row's texts (missing trailing texts are 'none'), remembered."""
@@ -116,18 +135,28 @@ class RunRecorder:
     # Only the first ``rows`` rows: ``rows`` grows last in ``append``, so a signal that stops
     # the run in the middle of an append (Ctrl-C, SIGTERM) leaves no half row in the log.
     def _numbers(self) -> np.ndarray:
-        count = self.rows * self._width
+        count = (self.rows - self.first_row) * self._width
         return np.frombuffer(self._values, dtype=np.float64, count=count).reshape(-1, self._width)
 
     def _text_codes(self) -> np.ndarray:
-        count = self.rows * len(self.text)
+        count = (self.rows - self.first_row) * len(self.text)
         return np.frombuffer(self._codes, dtype=np.int16, count=count).reshape(-1, len(self.text))
+
+    def _held(self, index: int, what: str) -> int:
+        """The position in the buffers of absolute row ``index`` (0 <= index <= rows)."""
+        if index < self.first_row:
+            raise IndexError(
+                f"{what} {index}: this recorder keeps the last {self.window_rows} rows, "
+                f"rows before {self.first_row} were dropped"
+            )
+        return index - self.first_row
 
     def row(self, index: int) -> tuple[np.ndarray, tuple[str, ...]]:
         """Row ``index`` (negative from the end): a copy of its numbers and its texts."""
         i = index if index >= 0 else self.rows + index
         if not 0 <= i < self.rows:
             raise IndexError(f"row {index} of {self.rows}")
+        i = self._held(i, "row")
         w = self._width
         numbers = np.array(self._values[i * w : (i + 1) * w])
         k = len(self.text)
@@ -137,10 +166,19 @@ class RunRecorder:
         return numbers, tuple(texts)
 
     def frame(self, start: int = 0, stop: int | None = None) -> pd.DataFrame:
-        """Rows ``start`` to ``stop`` (default: all) as a frame in the log schema (a copy)."""
+        """Rows ``start`` to ``stop`` (default: all) as a frame in the log schema (a copy).
+
+        ``start`` and ``stop`` count from the run's first row; with ``window_rows``, rows
+        already dropped are an ``IndexError`` (the default ``start`` is then the oldest held).
+        """
+        begin: int | None = start
+        end = stop
+        if self.first_row:
+            begin = self._held(start or self.first_row, "row")
+            end = None if stop is None else self._held(stop, "row")
         # Copies: the buffers keep growing if the run goes on.
-        values = self._numbers()[start:stop].copy()
-        codes = self._text_codes()[start:stop]
+        values = self._numbers()[begin:end].copy()
+        codes = self._text_codes()[begin:end]
         data: dict[str, Any] = {name: values[:, i] for i, name in enumerate(self.numeric)}
         for i, name in enumerate(self.text):
             words = np.array(list(self._vocab[i]) or [""], dtype=object)

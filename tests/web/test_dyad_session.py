@@ -71,3 +71,15 @@ def test_scene_and_unknown_scenario():
         session.load("moon", "pilot")
     with pytest.raises(CocarryError):
         session.load("two_doors", "god")
+
+
+def test_a_long_live_run_keeps_a_bounded_log_in_memory():
+    # The live run's log is the session log's; the simulator's own keeps its latest rows only
+    # (a whole run in memory grew without bound, and freeing it stalled a Reset).
+    session = DyadSession()
+    run(session, UP, 6.0)
+    recorder = session.sim.recorder
+    assert recorder.rows == round(6.0 / session.period_s)
+    assert recorder.rows - recorder.first_row < 2 * recorder.window_rows < recorder.rows
+    assert session.telemetry()["t"] == pytest.approx(recorder.row(-1)[0][0])
+    assert session.frame()["primitive"] == "walk"

@@ -22,8 +22,12 @@ from cocarry.web.footstep_trail import FootstepTrail
 from cocarry.web.live_intention import LiveIntention
 from cocarry.web.live_session import LiveSession
 
-#: Rows preallocated by the simulator's recorder (it doubles beyond): 120 s at 200 Hz.
+#: The live simulator's nominal duration (a live run goes on until it is reset).
 _LIVE_DURATION_S = 120.0
+#: Rows of the simulator's own log kept in memory: the page reads only the latest, and the
+#: live run's log is written by the session log (the whole run in memory grew by 10 MB a
+#: minute, and freeing 5 minutes of it at a Reset held the interpreter for 5 ms).
+_LIVE_LOG_WINDOW_ROWS = 400
 _NUMERIC_INDEX = {name: i for i, name in enumerate(NUMERIC_NAMES)}
 
 
@@ -83,7 +87,9 @@ class DyadSession(LiveSession):
                 base.roles, initial="leader", device="timeline", timeline=(), operator=()
             )
             live = dataclasses.replace(base, roles=roles, duration_s=_LIVE_DURATION_S)
-            sim = DyadSimulator(live, seed=self.seed, leader_device=device)
+            sim = DyadSimulator(
+                live, seed=self.seed, leader_device=device, log_window_rows=_LIVE_LOG_WINDOW_ROWS
+            )
         else:
             roles = dataclasses.replace(
                 base.roles, initial="follower", device="none", timeline=(), operator=()
@@ -104,7 +110,9 @@ class DyadSession(LiveSession):
                 live.control.period_s,
                 human_rng,
             )
-            sim = DyadSimulator(live, seed=self.seed, partner=partner)
+            sim = DyadSimulator(
+                live, seed=self.seed, partner=partner, log_window_rows=_LIVE_LOG_WINDOW_ROWS
+            )
         self.mode = mode
         self.scenario_name = scenario
         self.device = device

@@ -50,6 +50,8 @@ class DyadSimulator(SimulationHost):
         follower: Overrides the scenario's follower planner (proactive, passive, oracle).
         leader_device: Overrides the scenario's leader input device.
         partner: Overrides the partner model (default: ImpedanceHuman on the scenario script).
+        log_window_rows: Keep only about the last this many rows of the log in memory (a
+            host that logs elsewhere, the live app); None: the whole run (``frame()``).
     """
 
     def __init__(
@@ -59,6 +61,7 @@ class DyadSimulator(SimulationHost):
         follower: str | None = None,
         leader_device: InputDevice | None = None,
         partner: PartnerModel | None = None,
+        log_window_rows: int | None = None,
     ) -> None:
         self.scenario = scenario
         self.seed = scenario.seed if seed is None else seed
@@ -112,7 +115,7 @@ class DyadSimulator(SimulationHost):
         self._walking_broken = False
         self._frozen_at: tuple[list[float], list[float]] | None = None
         self._partner_pause_s = 0.0
-        self.recorder = RunRecorder()
+        self.recorder = RunRecorder(window_rows=log_window_rows)
         self.monitor = RunMonitor(scenario, self.recorder)
         self.world = self.monitor.world
         self.step_index = 0

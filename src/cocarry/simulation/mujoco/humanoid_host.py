@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 
 from cocarry.errors import SolverFailure
+from cocarry.simulation.mujoco.carry_posture import solve_carry_posture
 from cocarry.simulation.mujoco.errors import MujocoModelError
 from cocarry.simulation.mujoco.hands_level_feedback import (
     HandsLevelFeedback,
@@ -177,6 +178,12 @@ class HumanoidHost:
         key_qpos = self.model.key_qpos[self.scene.keyframe_id(keyframe)]
         posture = np.zeros(self.robot.model.nq)
         posture[self._robot_qpos] = key_qpos[self._scene_qpos]
+        #: The robot's starting posture (robot qpos) when it is not the keyframe's: the
+        #: lowered carry (``CarryPostureParameters``); None: the keyframe's.
+        self.carry_qpos: np.ndarray | None = None
+        if p.carry_posture.enabled:
+            posture = solve_carry_posture(self.robot, posture, p.carry_posture)
+            self.carry_qpos = posture
         self.ik = WholeBodyIk(self.robot, p.ik, posture)
         self._pelvis = self.scene.body_id("base_link")
         self._sole_sites = {s: self.scene.site_id(f"{s}_sole_link") for s in ("left", "right")}
@@ -201,6 +208,10 @@ class HumanoidHost:
         """
         model, data = self.model, self.data
         mujoco.mj_resetDataKeyframe(model, data, self.scene.keyframe_id(self._keyframe))
+        if self.carry_qpos is not None:
+            # the lowered carry: the joints there and the position servos holding them
+            data.qpos[self._scene_qpos] = self.carry_qpos[self._robot_qpos]
+            data.ctrl[self._robot_ctrl] = self.robot.actuated_positions(self.carry_qpos)
         mujoco.mj_forward(model, data)
         if self._start is not None:
             self._move_robot_on_floor(self._start)

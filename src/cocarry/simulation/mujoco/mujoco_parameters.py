@@ -145,6 +145,50 @@ class WholeBodyIkParameters(Parameters):
 
 
 @dataclass(frozen=True)
+class CarryPostureParameters(Parameters):
+    """The lowered carrying posture (``carry_posture.py``): hands lower, nearer, grippers down.
+
+    Off by default (the scene's ``carry`` keyframe: forearms near horizontal, grippers
+    forward, X at 0.88 m and 0.43 m ahead of the feet). The values were chosen on the static
+    torques of the arms under 42 and 55 N per hand (``static_arm_torque_ratios``, a grid of
+    hands 0.28-0.42 m ahead, 0.65-0.88 m high, gripper pitch 0-1.57 rad): with the defaults
+    the largest arm or torso ratio at 42 N goes from 1.63 (wrist; elbow 1.36) to 0.69
+    (elbow), ``torso_2`` from 0.73 to 0.59. Measured on the population's train episodes it
+    does not help (docs/mujoco.md, "The lowered carrying posture"); the backend
+    ``mujoco-low-carry`` runs with it enabled.
+    """
+
+    enabled: bool = param(
+        False, "-", "Start from the lowered posture instead of the scene's carry keyframe"
+    )
+    hands_ahead_m: float = param(
+        0.29, "m", "X ahead of the feet's middle (the carry keyframe: 0.43)", gt=0.1, le=0.6
+    )
+    hands_height_m: float = param(
+        0.75, "m", "X's height above the floor (the carry keyframe: 0.88)", gt=0.5, le=1.1
+    )
+    hands_separation_m: float = param(
+        0.40, "m", "Distance between the two hands (the carry keyframe's)", gt=0.2, le=0.6
+    )
+    grip_pitch_rad: float = param(
+        1.4,
+        "rad",
+        "The grippers pitched down from pointing forward (0: the carry keyframe's; 1.57: "
+        "fingers straight down, the shoulders' roll then takes the largest share)",
+        ge=0.0,
+        le=1.6,
+    )
+    joint_margin_rad: float = param(
+        0.2,
+        "rad",
+        "The posture keeps every joint this far inside its range (without: the wrists' "
+        "pitch and the torso's ended at their limits, no range left to level the table)",
+        ge=0.0,
+        le=0.5,
+    )
+
+
+@dataclass(frozen=True)
 class HumanoidHostParameters(Parameters):
     """Rates and components of the MuJoCo humanoid host."""
 
@@ -158,6 +202,12 @@ class HumanoidHostParameters(Parameters):
         PartnerImpedanceParameters(), "-", "Partner's hands"
     )
     ik: WholeBodyIkParameters = param(WholeBodyIkParameters(), "-", "Whole-body IK")
+    carry_posture: CarryPostureParameters = param(
+        CarryPostureParameters(),
+        "-",
+        "The carrying posture the robot starts from and the IK's posture task keeps "
+        "(disabled: the scene's carry keyframe)",
+    )
     hands_level_gain_per_s: float | None = param(
         3.0,
         "1/s",

@@ -349,8 +349,9 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument(
             "--backend",
             default="dyad",
-            choices=["dyad", "mujoco"],
-            help="simulator (default: %(default)s)",
+            choices=["dyad", "mujoco", "mujoco-low-carry"],
+            help="simulator (default: %(default)s); mujoco-low-carry: the humanoid in the "
+            "lowered carrying posture (docs/mujoco.md)",
         )
         p.add_argument(
             "--out",

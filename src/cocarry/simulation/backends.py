@@ -64,7 +64,7 @@ def make_simulator(
     Raises:
         CocarryError: Unknown backend.
     """
-    if backend == "mujoco" and backend not in BACKENDS:
+    if backend.startswith("mujoco") and backend not in BACKENDS:
         try:
             import cocarry.simulation.mujoco.mujoco_backend  # noqa: F401  (registers itself)
         except ImportError as exc:

@@ -77,6 +77,16 @@ def test_static_arm_torques_below_the_limits_where_the_keyframe_is_above(posture
     assert any(name.startswith("torso_") for name in posture)
 
 
+def test_a_frontal_force_loads_the_forearm_rolls_more_in_the_posture(postures) -> None:
+    # the trade of the pitched-down grippers (carry_posture.py): documented, pinned here
+    robot, carry, lowered, _ = postures
+    keyframe = static_arm_torque_ratios(robot, carry, 0.0, 30.0)
+    posture = static_arm_torque_ratios(robot, lowered, 0.0, 30.0)
+    assert max(abs(v) for v in keyframe.values()) < 1.0
+    assert abs(posture["arm_left_5_joint"]) > 1.0
+    assert abs(posture["arm_right_5_joint"]) > 1.0
+
+
 def test_host_starts_in_the_posture_with_the_table_level_at_the_hands() -> None:
     parameters = HumanoidHostParameters(carry_posture=CarryPostureParameters(enabled=True))
     host = HumanoidHost(parameters)

@@ -14,10 +14,13 @@ then acts near the wrist and elbow axes and more of it goes to the shoulders (44
 The same torque and joint limits hold; the posture is solved once with mink (feet and CoM
 kept, hands at the new targets, every joint ``joint_margin_rad`` inside its range).
 
-The static figure is a model: a vertical force at each hand site, no moment. In the scene the
-welded grasp also carries a moment (the table is held at both ends), and the arms' measured
-torques differ (docs/mujoco.md, "The lowered carrying posture": in a heavy episode the
-elbows' median goes from their limit to 0.75 of it, while the wrists saturate more often).
+The trade: with the grasp below the wrist, a frontal force at the hands (the interaction
+force along the carrying direction, tens of newtons while walking) acts on the gripper's
+length about the forearm roll and the wrist, which it did not in the keyframe (the gripper
+along the force): 30 N per hand alone takes the forearm rolls to 1.5-1.7 x their limit
+(keyframe: the elbows to 0.72 x). The static figures are a model (forces at the hand sites,
+no moment; the welded grasp also carries one). Measured on the population's episodes the
+posture does not help (docs/mujoco.md, "The lowered carrying posture").
 """
 
 from __future__ import annotations
@@ -114,17 +117,22 @@ def _solve_cached(
 
 
 def static_arm_torque_ratios(
-    robot: HumanoidModel, qpos: np.ndarray, force_per_hand_n: float
+    robot: HumanoidModel,
+    qpos: np.ndarray,
+    force_per_hand_n: float,
+    frontal_force_per_hand_n: float = 0.0,
 ) -> dict[str, float]:
-    """Each arm and torso joint's static torque over its limit, a vertical load at each hand.
+    """Each arm and torso joint's static torque over its limit, a load at each hand.
 
-    ``tau = g(q) + J_z^T F`` for a downward force ``F`` on each ``{side}_hand`` site (the
-    table's weight on the grasp), the robot at rest.
+    ``tau = g(q) + J_z^T F - J_x^T F_x`` for a downward force ``F`` (the table's weight on
+    the grasp) and a force ``F_x`` along the world's x axis (the frontal interaction force:
+    the table pulling the hands forward) on each ``{side}_hand`` site, the robot at rest.
 
     Args:
         robot: The robot alone.
         qpos: Its configuration.
         force_per_hand_n: Downward force at each hand [N].
+        frontal_force_per_hand_n: Force along world x at each hand [N].
 
     Returns:
         ``{joint: tau / limit}`` for the arm and torso joints (signed).
@@ -137,7 +145,7 @@ def static_arm_torque_ratios(
     for side, _ in SIDES:
         jacobian = np.zeros((3, model.nv))
         mujoco.mj_jacSite(model, data, jacobian, None, robot.site_id(f"{side}_hand"))
-        tau += jacobian[2] * force_per_hand_n
+        tau += jacobian[2] * force_per_hand_n - jacobian[0] * frontal_force_per_hand_n
     out: dict[str, float] = {}
     for actuator in range(model.nu):
         joint = int(model.actuator_trnid[actuator, 0])

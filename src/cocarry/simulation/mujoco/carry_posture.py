@@ -19,8 +19,10 @@ force along the carrying direction, tens of newtons while walking) acts on the g
 length about the forearm roll and the wrist, which it did not in the keyframe (the gripper
 along the force): 30 N per hand alone takes the forearm rolls to 1.5-1.7 x their limit
 (keyframe: the elbows to 0.72 x). The static figures are a model (forces at the hand sites,
-no moment; the welded grasp also carries one). Measured on the population's episodes the
-posture does not help (docs/mujoco.md, "The lowered carrying posture").
+no moment; the welded grasp also carries one). Measured on the population's train episodes
+(docs/mujoco.md, "The lowered carrying posture"): more successes and fewer falls with the
+robot's share at 8.5-12.5 kg and with lighter ones, none above 12.5 kg, the wrists much
+longer at their torque limit.
 """
 
 from __future__ import annotations

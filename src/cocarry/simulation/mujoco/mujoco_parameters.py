@@ -150,12 +150,13 @@ class CarryPostureParameters(Parameters):
 
     Off by default (the scene's ``carry`` keyframe: forearms near horizontal, grippers
     forward, X at 0.88 m and 0.43 m ahead of the feet). The values were chosen on the static
-    torques of the arms under 42 and 55 N per hand (``static_arm_torque_ratios``, a grid of
-    hands 0.28-0.42 m ahead, 0.65-0.88 m high, gripper pitch 0-1.57 rad): with the defaults
-    the largest arm or torso ratio at 42 N goes from 1.63 (wrist; elbow 1.36) to 0.69
-    (elbow), ``torso_2`` from 0.73 to 0.59. Measured on the population's train episodes it
-    does not help (docs/mujoco.md, "The lowered carrying posture"); the backend
-    ``mujoco-low-carry`` runs with it enabled.
+    torques of the arms under a vertical 42 and 55 N per hand (``static_arm_torque_ratios``;
+    rechecked on a grid of X 0.29-0.43 m ahead, 0.75-0.88 m high, pitch 0-1.4 rad): with
+    the defaults the largest arm or torso ratio at 42 N goes from 1.63 (wrist; elbow 1.36)
+    to 0.69 (elbow), ``torso_2`` from 0.73 to 0.59; a frontal force, though, loads the
+    forearm rolls more (30 N per hand: 1.5-1.7 x their limit, the keyframe 0.72 x).
+    Measured on the population's train episodes in docs/mujoco.md, "The lowered carrying
+    posture"; the backend ``mujoco-low-carry`` runs with it enabled.
     """
 
     enabled: bool = param(

@@ -37,6 +37,17 @@ def test_backend_is_registered() -> None:
         assert hasattr(sim, name)
 
 
+def test_the_low_carry_backend_carries_the_table_at_the_postures_height() -> None:
+    default = make_simulator("mujoco", short("straight_walk", 0.1))
+    low = make_simulator("mujoco-low-carry", short("straight_walk", 0.1))
+    assert isinstance(default, MujocoSimulator) and isinstance(low, MujocoSimulator)
+    assert default.host.carry_qpos is None
+    assert low.host.carry_qpos is not None
+    height = low.parameters.host.carry_posture.hands_height_m
+    assert low.carry_scenario.table.height_m == pytest.approx(height, abs=3e-3)
+    assert default.carry_scenario.table.height_m == pytest.approx(0.880, abs=1e-3)
+
+
 # slow: about 10 s of wall time
 def test_standing_with_the_table_5_s_is_stable() -> None:
     # the scenario path with the start-up hold over the whole run: the partner grasps at

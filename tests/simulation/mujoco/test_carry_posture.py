@@ -6,7 +6,12 @@ import mujoco
 import numpy as np
 import pytest
 
-from cocarry.simulation.mujoco import HumanoidHost, HumanoidHostParameters, HumanoidModel
+from cocarry.simulation.mujoco import (
+    HumanoidHost,
+    HumanoidHostParameters,
+    HumanoidModel,
+    MujocoModelError,
+)
 from cocarry.simulation.mujoco.carry_posture import (
     SIDES,
     solve_carry_posture,
@@ -85,6 +90,13 @@ def test_a_frontal_force_loads_the_forearm_rolls_more_in_the_posture(postures) -
     assert max(abs(v) for v in keyframe.values()) < 1.0
     assert abs(posture["arm_left_5_joint"]) > 1.0
     assert abs(posture["arm_right_5_joint"]) > 1.0
+
+
+def test_a_posture_out_of_reach_is_refused(postures) -> None:
+    # the hands this low and near with the grippers forward: the solve ends twisted
+    robot, carry, _, _ = postures
+    with pytest.raises(MujocoModelError, match="not reached"):
+        solve_carry_posture(robot, carry, CarryPostureParameters(enabled=True, grip_pitch_rad=0.0))
 
 
 def test_host_starts_in_the_posture_with_the_table_level_at_the_hands() -> None:

@@ -33,6 +33,7 @@ import mink
 import mujoco
 import numpy as np
 
+from cocarry.simulation.mujoco.errors import MujocoModelError
 from cocarry.simulation.mujoco.humanoid_model import HumanoidModel
 from cocarry.simulation.mujoco.mujoco_parameters import CarryPostureParameters
 
@@ -40,6 +41,8 @@ SIDES = (("left", 1.0), ("right", -1.0))
 #: Iterations of the posture's IK (converged: the hands within 1 mm of their targets).
 SOLVE_ITERATIONS = 300
 SOLVE_STEP_S = 0.02
+#: How far the solved posture may leave the targets (hands, feet, CoM) before it is refused [m].
+SOLVE_TOLERANCE_M = 0.005
 
 
 def gripper_rotation(sign: float, pitch_rad: float) -> np.ndarray:
@@ -66,6 +69,11 @@ def solve_carry_posture(
 
     Returns:
         The robot's qpos (floating base included), in the robot model's layout.
+
+    Raises:
+        MujocoModelError: The targets are not reached within ``SOLVE_TOLERANCE_M`` (e.g.
+            grippers not pitched with the hands this low: the solve ends in a twisted
+            posture, a hand 0.1 m off and the CoM moved by 5 cm).
     """
     return _solve_cached(robot.model, tuple(float(v) for v in carry_qpos), parameters).copy()
 
@@ -115,6 +123,17 @@ def _solve_cached(
             configuration, tasks, SOLVE_STEP_S, "daqp", damping=1e-3, limits=limits
         )
         configuration.integrate_inplace(velocity, SOLVE_STEP_S)
+    errors = {
+        "feet": max(float(np.linalg.norm(task.compute_error(configuration)[:3])) for task in feet),
+        "CoM": float(np.linalg.norm(com.compute_error(configuration))),
+        "hands": max(
+            float(np.linalg.norm(task.compute_error(configuration)[:3])) for task in hands
+        ),
+    }
+    missed = {k: v for k, v in errors.items() if v > SOLVE_TOLERANCE_M}
+    if missed:
+        text = ", ".join(f"{k} {1000 * v:.0f} mm" for k, v in missed.items())
+        raise MujocoModelError(f"the carry posture {parameters} is not reached: {text} off")
     return configuration.q.copy()
 
 

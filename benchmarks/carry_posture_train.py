@@ -6,7 +6,8 @@ Run with::
         --episodes 0-20,30-58 --variants off,m20 --out runs/carry_posture.jsonl
     uv run python benchmarks/carry_posture_train.py --summary runs/carry_posture.jsonl
 
-Each (episode, variant) is one run of the adaptive follower on the MuJoCo humanoid, the same
+Each (episode, variant) is one run of a follower (``--follower``, default adaptive; one file
+per follower for ``--summary``) on the MuJoCo humanoid, the same
 ``run_task`` as ``cocarry evaluate`` (its row's success and failure), appended to the JSON-lines
 file as it ends (an interrupted run resumes where it stopped). Variants: ``off`` (the
 ``mujoco`` backend's defaults), ``m20`` (``CarryPostureParameters(enabled=True)``, the
@@ -69,14 +70,15 @@ def _indices(text: str) -> list[int]:
     return out
 
 
-def run(episodes: list[int], variants: list[str], out: Path) -> None:
+def run(episodes: list[int], variants: list[str], out: Path, follower: str = "adaptive") -> None:
     from cocarry.evaluation.episode_drawer import draw_episode
     from cocarry.evaluation.episode_task import EpisodeTask, run_task
     from cocarry.evaluation.population_loader import load_population
 
     _backends()
     backend = {"off": "mujoco", "m0": "m0", "m20": "m20"}
-    done = {(r["episode"], r["variant"]) for r in _rows(out)} if out.exists() else set()
+    rows = _rows(out) if out.exists() else []
+    done = {(r["episode"], r["variant"]) for r in rows if r.get("follower", "adaptive") == follower}
     population = load_population()
     with out.open("a") as sink:
         for index in episodes:
@@ -87,11 +89,11 @@ def run(episodes: list[int], variants: list[str], out: Path) -> None:
                 if (index, variant) in done:
                     continue
                 task = EpisodeTask(
-                    index, "train", "adaptive", backend[variant], scenario, "", episode.parameters
+                    index, "train", follower, backend[variant], scenario, "", episode.parameters
                 )
                 row = run_task(task)
                 keep = {k: row.get(k) for k in ("episode", "success", "failure", "wall_s")}
-                keep |= {"variant": variant, "share_kg": share}
+                keep |= {"variant": variant, "share_kg": share, "follower": follower}
                 sink.write(json.dumps(keep, default=float) + "\n")
                 sink.flush()
                 print(index, variant, f"{share:.1f} kg", row["success"], row["failure"])
@@ -152,6 +154,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", default="0-20", help="train indices, e.g. 0-20,30-58")
     parser.add_argument("--variants", default="off,m20", help=f"of {', '.join(VARIANTS)}")
+    parser.add_argument("--follower", default="adaptive", help="the follower planner")
     parser.add_argument("--out", type=Path, default=Path("runs/carry_posture.jsonl"))
     parser.add_argument("--summary", type=Path, default=None, help="summarise this file")
     args = parser.parse_args()
@@ -159,7 +162,7 @@ def main() -> None:
         summary(args.summary)
         return
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    run(_indices(args.episodes), args.variants.split(","), args.out)
+    run(_indices(args.episodes), args.variants.split(","), args.out, args.follower)
 
 
 if __name__ == "__main__":

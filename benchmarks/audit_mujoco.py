@@ -4,7 +4,7 @@ Run with::
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/audit_mujoco.py \
         [--seeds 0-7] [--scenarios straight_walk,two_doors,...] [--jobs 1] [--out audit.jsonl] \
-        [--frames DIR]
+        [--frames DIR] [--backend mujoco|mujoco-low-carry]
 
 For each run it prints one JSON line: the failure (fall, drop) if any, the largest gap between
 X and the hands' middle, the largest joint speed of the simulated robot over its URDF limit
@@ -14,7 +14,8 @@ stands at the end (and its share of single support over the last 5 s), the hands
 speed and the share of ticks each of the safety supervisor's limits acted, and, before a
 fall, the hands' frontal speed and force. A summary follows. The velocity limits are read from
 the URDF of ``example-robot-data`` (the source of the model), so the audit does not depend on
-the model carrying them.
+the model carrying them. ``--backend mujoco-low-carry`` audits the humanoid in the lowered
+carrying posture (docs/mujoco.md).
 """
 
 from __future__ import annotations
@@ -58,20 +59,28 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
-def audit_run(name: str, seed: int, frames: Path | None = None) -> dict[str, object]:
+def audit_run(
+    name: str, seed: int, frames: Path | None = None, backend: str = "mujoco"
+) -> dict[str, object]:
     """One scenario run with one seed on the MuJoCo humanoid, audited tick by tick.
 
     Args:
         name: Shipped scenario.
         seed: Seed of the run.
         frames: Optional folder: the run's log is written there as ``NAME-sSEED.parquet``.
+        backend: ``mujoco`` (the defaults) or ``mujoco-low-carry`` (the lowered posture).
     """
     from cocarry.scenario import load_scenario
     from cocarry.simulation.mujoco import MujocoSimulator
+    from cocarry.simulation.mujoco.mujoco_backend import low_carry_parameters
+    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
 
     limits = urdf_velocity_limits()
     cpu0 = time.process_time()
-    sim = MujocoSimulator(load_scenario(name), seed=seed)
+    parameters = (
+        low_carry_parameters() if backend == "mujoco-low-carry" else MujocoSimulatorParameters()
+    )
+    sim = MujocoSimulator(load_scenario(name), seed=seed, parameters=parameters)
     host = sim.host
     # the robot's joints (the scene's first actuators; the partner's hands come after)
     joints = host.robot.actuated_joints
@@ -159,11 +168,12 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     parser.add_argument("--jobs", type=int, default=1, help="parallel processes")
     parser.add_argument("--out", type=Path, default=None, help="also append JSON lines here")
     parser.add_argument("--frames", type=Path, default=None, help="write each run's log here")
+    parser.add_argument("--backend", choices=("mujoco", "mujoco-low-carry"), default="mujoco")
     args = parser.parse_args(argv)
     runs = [(n, s) for n in args.scenarios.split(",") for s in parse_seeds(args.seeds)]
     results: list[dict[str, object]] = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(audit_run, n, s, args.frames) for n, s in runs]
+        futures = [pool.submit(audit_run, n, s, args.frames, args.backend) for n, s in runs]
         for future in futures:
             result = future.result()
             results.append(result)

@@ -134,6 +134,8 @@ class WalkingPatternGenerator:
         self._plan_states: tuple[TimingState, ...] = ()
         self._footsteps: tuple[Footstep, ...] = ()
         self._last: MPCSolution | None = None
+        #: The reference of the last QP, rotated into the world frame: (N, 2).
+        self._reference_world = np.zeros((p.horizon_samples, 2))
         self._topologies: dict[tuple[object, ...], ContactTopology] = {}
         #: Support geometry of the last solve (for inspection and tests).
         self.last_preview: SupportPreview | None = None
@@ -343,7 +345,7 @@ class WalkingPatternGenerator:
             deferred = replace(old, closing_step_min=closing + 1)
             self.timing_state = deferred
             self._enter(deferred, self.timing.following(deferred, walking), walking, reference)
-        if self._soft_balance_recovery(walking, reference):
+        if self._soft_balance_recovery(preview_or_none):
             return
         self.failures += 1
         self._last_status = f"failed: {status}"
@@ -359,8 +361,8 @@ class WalkingPatternGenerator:
             # carry the CoM away from the feet.
             self.jerk = self._emergency_jerk()
 
-    def _soft_balance_recovery(self, walking: bool, reference: tuple[float, float, float]) -> bool:
-        """Solve the last attempt again with the balance bounds soft (``WalkingMPC.solve``).
+    def _soft_balance_recovery(self, preview: SupportPreview | None) -> bool:
+        """Solve the last attempt's QP again with the balance bounds soft (``WalkingMPC.solve``).
 
         A sample can be infeasible when the state is already at the edge of what the bounds
         allow (a fast motion stopped late, a stop deferred to its limit, a state left by the
@@ -368,16 +370,20 @@ class WalkingPatternGenerator:
         capture point's bound at t_N cannot all hold. Rather than keep a stale plan and stop
         the legs, the sample takes the plan nearest to those bounds, the ZMP using at most
         its security margin (never leaving the feet); the receding horizon brings it back
-        within on later samples. Counted in ``balance_softenings``, logged once per episode
-        of softened samples.
+        within on later samples. The last attempt's preview and reference are reused (its
+        footstep yaws are not solved again). Counted in ``balance_softenings``, logged once
+        per run of softened samples.
+
+        Args:
+            preview: The last attempt's support preview; None if that attempt raised before
+                its QP (nothing to soften).
         """
-        weight = self.params.recovery_slack_weight
-        if weight <= 0:
+        if self.params.recovery_slack_weight <= 0 or preview is None:
             return False
-        try:
-            solution, preview = self._solve(walking, reference, soft_balance=True)
-        except CocarryError:
-            return False
+        solution = self.mpc.solve(
+            self.com[0], self.com[1], preview, self._reference_world, soft_balance=True
+        )
+        self._last = solution
         if not solution.success:
             return False
         if not self._softening:
@@ -418,7 +424,7 @@ class WalkingPatternGenerator:
         )
 
     def _solve(
-        self, walking: bool, reference: tuple[float, float, float], soft_balance: bool = False
+        self, walking: bool, reference: tuple[float, float, float]
     ) -> tuple[MPCSolution, SupportPreview]:
         p = self.params
         N, T = p.horizon_samples, p.sampling_period_s
@@ -472,7 +478,8 @@ class WalkingPatternGenerator:
         vref = np.stack(
             [c * reference[0] - s * reference[1], s * reference[0] + c * reference[1]], 1
         )
-        solution = self.mpc.solve(self.com[0], self.com[1], preview, vref, soft_balance)
+        self._reference_world = vref  # for a soft retry of this QP (_soft_balance_recovery)
+        solution = self.mpc.solve(self.com[0], self.com[1], preview, vref)
         self._last = solution
         self.last_preview = preview
         return solution, preview

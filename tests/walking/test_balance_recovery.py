@@ -57,7 +57,9 @@ def test_without_the_recovery_the_sample_fails_and_the_legs_stop(without_recover
     assert _zmp_inside_feet(r, params, margin=False) < -0.1
 
 
-def test_with_the_recovery_the_robot_walks_on_with_the_zmp_in_its_feet(with_recovery) -> None:  # type: ignore[no-untyped-def]
+def test_with_the_recovery_the_robot_walks_on_with_the_zmp_in_its_feet(  # type: ignore[no-untyped-def]
+    with_recovery, without_recovery
+) -> None:
     r, params = with_recovery
     assert r.generator.failures == 0
     assert not any(s.safe_stop for s in r.states)
@@ -69,7 +71,7 @@ def test_with_the_recovery_the_robot_walks_on_with_the_zmp_in_its_feet(with_reco
         params.zmp_margin_x_m, params.zmp_margin_y_m
     )
     # The samples that were feasible are solved as before: identical up to the first softening.
-    hard = _replay(WalkingParameters(recovery_slack_weight=0.0))
+    hard, _ = without_recovery
     for a, b in zip(r.states[:INFEASIBLE_TICK], hard.states[:INFEASIBLE_TICK], strict=True):
         assert np.array_equal(a.com_position, b.com_position)
 

@@ -31,6 +31,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from index_ranges import parse_indices
+
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
 
 
@@ -46,17 +48,6 @@ def urdf_velocity_limits() -> dict[str, float]:
         if joint.get("type") == "revolute" and limit is not None:
             out[joint.get("name", "")] = float(limit.get("velocity", "inf"))
     return out
-
-
-def parse_seeds(text: str) -> list[int]:
-    seeds: list[int] = []
-    for part in text.split(","):
-        if "-" in part:
-            a, b = part.split("-")
-            seeds.extend(range(int(a), int(b) + 1))
-        else:
-            seeds.append(int(part))
-    return seeds
 
 
 def audit_run(
@@ -170,7 +161,7 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     parser.add_argument("--frames", type=Path, default=None, help="write each run's log here")
     parser.add_argument("--backend", choices=("mujoco", "mujoco-low-carry"), default="mujoco")
     args = parser.parse_args(argv)
-    runs = [(n, s) for n in args.scenarios.split(",") for s in parse_seeds(args.seeds)]
+    runs = [(n, s) for n in args.scenarios.split(",") for s in parse_indices(args.seeds)]
     results: list[dict[str, object]] = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
         futures = [pool.submit(audit_run, n, s, args.frames, args.backend) for n, s in runs]

@@ -36,20 +36,10 @@ import numpy as np
 from cocarry.runner import simulate
 from cocarry.scenario import load_scenario
 from cocarry.scenario.fault import Fault
+from index_ranges import parse_indices
 
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
 RESIDUAL_COLUMNS = ["t", "running", "safety_mode", "F_x", "F_y", "second_force_x", "second_force_y"]
-
-
-def parse_seeds(text: str) -> list[int]:
-    seeds: list[int] = []
-    for part in text.split(","):
-        if "-" in part:
-            a, b = part.split("-")
-            seeds.extend(range(int(a), int(b) + 1))
-        else:
-            seeds.append(int(part))
-    return seeds
 
 
 def residual_run(name: str, seed: int, save: str | None) -> dict[str, object]:
@@ -141,7 +131,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--duration", type=float, default=20.0, help="drift duration [s]")
     parser.add_argument("--axis", default="x")
     args = parser.parse_args(argv)
-    seeds = parse_seeds(args.seeds)
+    seeds = parse_indices(args.seeds)
     jobs = max(1, min(args.jobs, 2))
     if args.what == "residuals":
         tasks = [(n, s, args.save) for n in args.scenarios.split(",") for s in seeds]

@@ -27,6 +27,8 @@ import json
 from math import comb
 from pathlib import Path
 
+from index_ranges import parse_indices
+
 VARIANTS = ("off", "m0", "m20")
 BANDS = (
     ("< 8.5 kg", 0.0, 8.5),
@@ -60,14 +62,6 @@ def _backends() -> None:
         ),
     )
     register_backend("m20", make_low_carry_simulator)
-
-
-def _indices(text: str) -> list[int]:
-    out: list[int] = []
-    for part in text.split(","):
-        first, _, last = part.partition("-")
-        out.extend(range(int(first), int(last or first) + 1))
-    return out
 
 
 def run(episodes: list[int], variants: list[str], out: Path, follower: str = "adaptive") -> None:
@@ -162,7 +156,7 @@ def main() -> None:
         summary(args.summary)
         return
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    run(_indices(args.episodes), args.variants.split(","), args.out, args.follower)
+    run(parse_indices(args.episodes), args.variants.split(","), args.out, args.follower)
 
 
 if __name__ == "__main__":

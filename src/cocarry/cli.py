@@ -349,9 +349,10 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument(
             "--backend",
             default="dyad",
-            choices=["dyad", "mujoco", "mujoco-low-carry"],
-            help="simulator (default: %(default)s); mujoco-low-carry: the humanoid in the "
-            "lowered carrying posture (docs/mujoco.md)",
+            choices=["dyad", "mujoco", "mujoco-low-carry", "mujoco-keyframe"],
+            help="simulator (default: %(default)s); mujoco: the humanoid (in the lowered "
+            "carrying posture, also named mujoco-low-carry); mujoco-keyframe: the humanoid "
+            "carrying in the scene's keyframe, the earlier default (docs/mujoco.md)",
         )
         p.add_argument(
             "--out",

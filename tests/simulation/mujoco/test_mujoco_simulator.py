@@ -37,15 +37,19 @@ def test_backend_is_registered() -> None:
         assert hasattr(sim, name)
 
 
-def test_the_low_carry_backend_carries_the_table_at_the_postures_height() -> None:
+def test_the_backends_carry_the_table_at_their_postures_height() -> None:
+    # the default and its named variant: the lowered posture; the keyframe: the scene's carry
     default = make_simulator("mujoco", short("straight_walk", 0.1))
     low = make_simulator("mujoco-low-carry", short("straight_walk", 0.1))
+    keyframe = make_simulator("mujoco-keyframe", short("straight_walk", 0.1))
     assert isinstance(default, MujocoSimulator) and isinstance(low, MujocoSimulator)
-    assert default.host.carry_qpos is None
-    assert low.host.carry_qpos is not None
+    assert isinstance(keyframe, MujocoSimulator)
+    assert keyframe.host.carry_qpos is None
+    assert default.host.carry_qpos is not None and low.host.carry_qpos is not None
     height = low.parameters.host.carry_posture.hands_height_m
+    assert default.carry_scenario.table.height_m == pytest.approx(height, abs=3e-3)
     assert low.carry_scenario.table.height_m == pytest.approx(height, abs=3e-3)
-    assert default.carry_scenario.table.height_m == pytest.approx(0.880, abs=1e-3)
+    assert keyframe.carry_scenario.table.height_m == pytest.approx(0.880, abs=1e-3)
 
 
 # slow: about 10 s of wall time
@@ -285,15 +289,15 @@ def test_render_a_few_frames(tmp_path) -> None:
 # slow: about 7 s each (two_doors 12 s) of wall time, two seeds each; the 8-seed sweep is
 # benchmarks/audit_mujoco.py
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
-# Known failures of the supervised humanoid with the cues held over footfalls (issue 11,
-# third pass; docs/mujoco.md): strict, so that a fix shows. The audit over seeds 0-7
-# (benchmarks/audit_mujoco.py) has the rest. With the IK holding the body's height
-# (``com_cost`` 200 on z, not the default) this one passes and stop_and_go seed 6 and
-# turn_in_place seed 4 miss the 0.1 m gap (issue 11, fourth pass).
+# Known failures of the supervised humanoid (issue 11; docs/mujoco.md): strict, so that a fix
+# shows. The audit over seeds 0-7 (benchmarks/audit_mujoco.py) has the rest. In the carry
+# keyframe (the default until issue 11's sixth pass) stop_and_go at its own seed fell at
+# 26.3 s; in the lowered posture it passes and this one misses its goal.
 KNOWN_FAILURES = {
-    ("stop_and_go", 0): "seed 5: the robot falls at 26.3 s: the follower reads a forward walk "
-    "in the stop just before the partner walks backward, the body still moves forward and X "
-    "closes on it",
+    ("side_step", 0): "the paper's follower reads a Walk in the second side step (11.8 s): "
+    "the table yawed 0.19 rad, X's frontal velocity in its own frame reaches 0.10 m/s "
+    "(threshold 0.08; the keyframe's 0.064, the dyad's 0.049); the table ends yawed 0.34 "
+    "rad, outside its goal (no fall, no drop)",
 }
 
 

@@ -1,8 +1,13 @@
 """Registers the MuJoCo humanoid as the ``"mujoco"`` simulation backend (at import).
 
-Also ``"mujoco-low-carry"``: the same humanoid starting from (and its IK's posture task
-keeping) the lowered carrying posture (``CarryPostureParameters``, ``carry_posture.py``;
-docs/mujoco.md, "The lowered carrying posture"), a variant to compare against the default.
+``"mujoco"`` runs the humanoid with its defaults: since issue 11's sixth pass they carry the
+table in the lowered carrying posture (``CarryPostureParameters``, ``carry_posture.py``;
+docs/mujoco.md, "The lowered carrying posture"). Two named variants:
+
+- ``"mujoco-low-carry"``: the lowered posture, named (the same as ``"mujoco"`` today; kept so
+  that commands and result folders written while it was opt-in keep running the same robot);
+- ``"mujoco-keyframe"``: the scene's ``carry`` keyframe, the default until then (forearms
+  near horizontal, X 0.88 m high): the earlier humanoid figures are reproduced with it.
 """
 
 from __future__ import annotations
@@ -25,14 +30,24 @@ def make_mujoco_simulator(
     return MujocoSimulator(scenario, seed=seed, follower=follower)
 
 
-def low_carry_parameters() -> MujocoSimulatorParameters:
-    """The backend's defaults with the lowered carrying posture enabled."""
+def posture_parameters(lowered: bool) -> MujocoSimulatorParameters:
+    """The backend's defaults with the lowered carrying posture on (True) or off (False)."""
     defaults = MujocoSimulatorParameters()
     host = dataclasses.replace(
         defaults.host,
-        carry_posture=dataclasses.replace(CarryPostureParameters(), enabled=True),
+        carry_posture=dataclasses.replace(CarryPostureParameters(), enabled=lowered),
     )
     return dataclasses.replace(defaults, host=host)
+
+
+def low_carry_parameters() -> MujocoSimulatorParameters:
+    """The backend's defaults with the lowered carrying posture enabled."""
+    return posture_parameters(True)
+
+
+def keyframe_parameters() -> MujocoSimulatorParameters:
+    """The backend's defaults carrying in the scene's ``carry`` keyframe (posture off)."""
+    return posture_parameters(False)
 
 
 def make_low_carry_simulator(
@@ -44,5 +59,13 @@ def make_low_carry_simulator(
     )
 
 
+def make_keyframe_simulator(
+    scenario: Scenario, seed: int | None = None, follower: str | None = None
+) -> Simulator:
+    """The backend factory of ``mujoco-keyframe``: TALOS carrying in the ``carry`` keyframe."""
+    return MujocoSimulator(scenario, seed=seed, follower=follower, parameters=keyframe_parameters())
+
+
 register_backend("mujoco", make_mujoco_simulator)
 register_backend("mujoco-low-carry", make_low_carry_simulator)
+register_backend("mujoco-keyframe", make_keyframe_simulator)

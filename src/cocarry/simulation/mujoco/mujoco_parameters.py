@@ -148,19 +148,20 @@ class WholeBodyIkParameters(Parameters):
 class CarryPostureParameters(Parameters):
     """The lowered carrying posture (``carry_posture.py``): hands lower, nearer, grippers down.
 
-    Off by default (the scene's ``carry`` keyframe: forearms near horizontal, grippers
-    forward, X at 0.88 m and 0.43 m ahead of the feet). The values were chosen on the static
+    On by default since issue 11's sixth pass (off: the scene's ``carry`` keyframe, forearms
+    near horizontal, grippers forward, X at 0.88 m and 0.43 m ahead of the feet; the backend
+    ``mujoco-keyframe``). The values were chosen on the static
     torques of the arms under a vertical 42 and 55 N per hand (``static_arm_torque_ratios``;
     rechecked on a grid of X 0.29-0.43 m ahead, 0.75-0.88 m high, pitch 0-1.4 rad): with
     the defaults the largest arm or torso ratio at 42 N goes from 1.63 (wrist; elbow 1.36)
     to 0.69 (elbow), ``torso_2`` from 0.73 to 0.59; a frontal force, though, loads the
     forearm rolls more (30 N per hand: 1.5-1.7 x their limit, the keyframe 0.72 x).
     Measured on the population's train episodes in docs/mujoco.md, "The lowered carrying
-    posture"; the backend ``mujoco-low-carry`` runs with it enabled.
+    posture".
     """
 
     enabled: bool = param(
-        False, "-", "Start from the lowered posture instead of the scene's carry keyframe"
+        True, "-", "Start from the lowered posture instead of the scene's carry keyframe"
     )
     hands_ahead_m: float = param(
         0.29, "m", "X ahead of the feet's middle (the carry keyframe: 0.43)", gt=0.1, le=0.6

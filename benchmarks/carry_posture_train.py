@@ -9,13 +9,13 @@ Run with::
 Each (episode, variant) is one run of a follower (``--follower``, default adaptive; one file
 per follower for ``--summary``) on the MuJoCo humanoid, the same
 ``run_task`` as ``cocarry evaluate`` (its row's success and failure), appended to the JSON-lines
-file as it ends (an interrupted run resumes where it stopped). Variants: ``off`` (the
-``mujoco`` backend's defaults), ``m20`` (``CarryPostureParameters(enabled=True)``, the
-``mujoco-low-carry`` backend), ``m0`` (the posture without its joint margin, the wrists and
-the torso's pitch at their limits). ``--summary`` prints successes, falls, drops and
-collisions by the robot's share of the table, ``(1 - load_share) M``, with the paired
-episodes each variant alone succeeds on and a two-sided sign test (docs/mujoco.md, "The
-lowered carrying posture").
+file as it ends (an interrupted run resumes where it stopped). Variants: ``off`` (the carry
+keyframe, the ``mujoco-keyframe`` backend), ``m20`` (``CarryPostureParameters()``, the
+posture as shipped: the ``mujoco`` backend's defaults), ``m0`` (the posture without its
+joint margin, the wrists and the torso's pitch at their limits). ``--summary`` prints
+successes, falls, drops and collisions by the robot's share of the table,
+``(1 - load_share) M``, with the paired episodes each variant alone succeeds on and a
+two-sided sign test (docs/mujoco.md, "The lowered carrying posture").
 """
 
 from __future__ import annotations
@@ -70,7 +70,7 @@ def run(episodes: list[int], variants: list[str], out: Path, follower: str = "ad
     from cocarry.evaluation.population_loader import load_population
 
     _backends()
-    backend = {"off": "mujoco", "m0": "m0", "m20": "m20"}
+    backend = {"off": "mujoco-keyframe", "m0": "m0", "m20": "m20"}
     rows = _rows(out) if out.exists() else []
     done = {(r["episode"], r["variant"]) for r in rows if r.get("follower", "adaptive") == follower}
     population = load_population()

@@ -476,7 +476,7 @@ class HumanoidSafetyParameters(Parameters):
 def talos_walking_parameters() -> WalkingParameters:
     """The walking pattern generator's constants for TALOS (feet of ``models/talos``).
 
-    The CoM height is set at run time from the carry keyframe. The forward limit saturates
+    The CoM height is set at run time from the carrying posture. The forward limit saturates
     the reference CoM velocity that the body regulator sends to the MPC: 0.5 m/s (steps of
     0.40 m at 0.8 s per step, below ``step_forward_max_m``); with 0.4 m/s the robot could not
     keep up with a partner at 0.45 m/s (straight_walk), the arms stretched and it fell.
@@ -537,7 +537,7 @@ class MujocoSimulatorParameters(Parameters):
     regulator: BodyFollowsHandsParameters = param(
         BodyFollowsHandsParameters(),
         "-",
-        "Body-follows-hands regulator (hands offset set at run time from the keyframe); "
+        "Body-follows-hands regulator (hands offset set at run time from the posture); "
         "``talos_regulator_parameters()`` is a wider rest (measured: more standing at rest, "
         "but falls when the partner pushes from rest, docs/mujoco.md)",
     )

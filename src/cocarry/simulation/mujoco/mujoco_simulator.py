@@ -143,7 +143,8 @@ def hip_yaw_range(robot: HumanoidModel) -> tuple[float, float]:
 class MujocoSimulator(SimulationHost):
     """Runs one scenario with one seed on TALOS in MuJoCo.
 
-    The table is carried at the hands' height of the ``carry`` keyframe: the scenario's
+    The table is carried at the hands' height of the robot's carrying posture (the lowered
+    posture by default, the ``carry`` keyframe when it is off): the scenario's
     ``table.height_m`` is replaced by it (``carry_scenario``), so X's z in the log is the
     physical one. The table's length, width and mass are the scenario's.
 

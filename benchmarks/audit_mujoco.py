@@ -4,7 +4,7 @@ Run with::
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 nice -n 10 uv run python benchmarks/audit_mujoco.py \
         [--seeds 0-7] [--scenarios straight_walk,two_doors,...] [--jobs 1] [--out audit.jsonl] \
-        [--frames DIR] [--backend mujoco|mujoco-low-carry]
+        [--frames DIR] [--backend mujoco|mujoco-low-carry|mujoco-keyframe] [--final-stop-s S]
 
 For each run it prints one JSON line: the failure (fall, drop) if any, the largest gap between
 X and the hands' middle, the largest joint speed of the simulated robot over its URDF limit
@@ -14,8 +14,18 @@ stands at the end (and its share of single support over the last 5 s), the hands
 speed and the share of ticks each of the safety supervisor's limits acted, and, before a
 fall, the hands' frontal speed and force. A summary follows. The velocity limits are read from
 the URDF of ``example-robot-data`` (the source of the model), so the audit does not depend on
-the model carrying them. ``--backend mujoco-low-carry`` audits the humanoid in the lowered
-carrying posture (docs/mujoco.md).
+the model carrying them. ``--backend mujoco-keyframe`` audits the humanoid carrying in the
+scene's keyframe, the default before the lowered posture (docs/mujoco.md).
+
+Standing at rest (issue 11: "when the hands rest, the robot stops stepping within two steps
+and stands in double support") is judged on the run's final rest: the last stretch, to the
+end of the run, where X is still (``cocarry.analysis.standing_at_rest``). The run stands at
+rest when at most two steps start after the rest began and the robot is in double support
+from its last step to the end. A final rest shorter than ``REST_JUDGED_STEPS`` step
+durations cannot show it and is counted apart ("not judged"); ``--final-stop-s S`` goes on
+S seconds after each run's end (the partner's script and the leader done, nobody moving; the
+earlier ticks are the run's own) so that every final rest can be judged; the run's figures
+(goal, gap, collisions) then include those seconds.
 """
 
 from __future__ import annotations
@@ -31,6 +41,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from cocarry.analysis.standing_at_rest import final_rest
 from index_ranges import parse_indices
 
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
@@ -51,7 +62,11 @@ def urdf_velocity_limits() -> dict[str, float]:
 
 
 def audit_run(
-    name: str, seed: int, frames: Path | None = None, backend: str = "mujoco"
+    name: str,
+    seed: int,
+    frames: Path | None = None,
+    backend: str = "mujoco",
+    final_stop_s: float = 0.0,
 ) -> dict[str, object]:
     """One scenario run with one seed on the MuJoCo humanoid, audited tick by tick.
 
@@ -59,18 +74,19 @@ def audit_run(
         name: Shipped scenario.
         seed: Seed of the run.
         frames: Optional folder: the run's log is written there as ``NAME-sSEED.parquet``.
-        backend: ``mujoco`` (the defaults) or ``mujoco-low-carry`` (the lowered posture).
+        backend: ``mujoco`` (the defaults: the lowered posture), ``mujoco-low-carry`` (the
+            same, named) or ``mujoco-keyframe`` (the scene's carry keyframe).
+        final_stop_s: Seconds the run goes on after its end (the partner and the leader
+            done, everything still), for the final rest.
     """
+
     from cocarry.scenario import load_scenario
     from cocarry.simulation.mujoco import MujocoSimulator
-    from cocarry.simulation.mujoco.mujoco_backend import low_carry_parameters
-    from cocarry.simulation.mujoco.mujoco_parameters import MujocoSimulatorParameters
+    from cocarry.simulation.mujoco.mujoco_backend import posture_parameters
 
     limits = urdf_velocity_limits()
     cpu0 = time.process_time()
-    parameters = (
-        low_carry_parameters() if backend == "mujoco-low-carry" else MujocoSimulatorParameters()
-    )
+    parameters = posture_parameters(backend != "mujoco-keyframe")
     sim = MujocoSimulator(load_scenario(name), seed=seed, parameters=parameters)
     host = sim.host
     # the robot's joints (the scene's first actuators; the partner's hands come after)
@@ -83,7 +99,11 @@ def audit_run(
     worst_ik = np.zeros(len(joints))
     q_prev = host.ik.configuration.q.copy()
     cpu_loop = time.process_time()
-    while not sim.done:
+    extra = 0
+    ticks_after = round(final_stop_s / sim.period_s)
+    while not sim.done or (sim.failure is None and extra < ticks_after):
+        if sim.done:
+            extra += 1
         sim.step()
         worst = np.maximum(worst, np.abs(host.data.qvel[dofs]) / vlim)
         q = host.ik.configuration.q
@@ -119,6 +139,8 @@ def audit_run(
     late = frame[frame["t"] > frame["t"].iloc[-1] - 5.0]
     out["single_support_last_5s"] = round(float((late["support_phase"] != "double").mean()), 3)
     out["standing_at_end"] = sim.walking_state.timing_phase == "standing"
+    step_s = sim.carry_scenario.walking.pattern_generator.step_duration_s
+    out.update(final_rest(frame, step_s))
     speed = np.hypot(frame["dX_x"], frame["dX_y"])
     out["max_hands_speed_m_s"] = round(float(speed.max()), 3)
     # the supervisor's interventions: the share of ticks each limit acted
@@ -159,12 +181,25 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     parser.add_argument("--jobs", type=int, default=1, help="parallel processes")
     parser.add_argument("--out", type=Path, default=None, help="also append JSON lines here")
     parser.add_argument("--frames", type=Path, default=None, help="write each run's log here")
-    parser.add_argument("--backend", choices=("mujoco", "mujoco-low-carry"), default="mujoco")
+    parser.add_argument(
+        "--backend", choices=("mujoco", "mujoco-low-carry", "mujoco-keyframe"), default="mujoco"
+    )
+    parser.add_argument(
+        "--final-stop-s",
+        type=float,
+        default=0.0,
+        help="seconds of final stop added to every run (default 0: the scenarios' durations)",
+    )
     args = parser.parse_args(argv)
+    if not 0.0 <= args.final_stop_s <= 60.0:
+        parser.error(f"--final-stop-s must be within [0, 60] s, got {args.final_stop_s}")
     runs = [(n, s) for n in args.scenarios.split(",") for s in parse_indices(args.seeds)]
     results: list[dict[str, object]] = []
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(audit_run, n, s, args.frames, args.backend) for n, s in runs]
+        futures = [
+            pool.submit(audit_run, n, s, args.frames, args.backend, args.final_stop_s)
+            for n, s in runs
+        ]
         for future in futures:
             result = future.result()
             results.append(result)
@@ -177,10 +212,14 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
     gaps = [r for r in results if float(str(r["max_gap_m"])) >= 0.1]
     moving = [r for r in results if r["failure"] is None and not r["standing_at_end"]]
     hits = [r for r in results if int(str(r["collisions"])) > 0]
+    judged = [r for r in results if r["failure"] is None and r["rest_judged"]]
+    stand = [r for r in judged if r["stands_at_rest"]]
     print(
         f"runs {len(results)}, failures {len(falls)}, gaps >= 0.1 m {len(gaps)}, "
         f"runs with a collision {len(hits)}, "
         f"not standing at the end (no failure) {len(moving)}, "
+        f"standing within two steps of the final rest {len(stand)} of {len(judged)} judged "
+        f"({len(results) - len(falls) - len(judged)} final rests too short to judge), "
         f"max gap {max(float(str(r['max_gap_m'])) for r in results):.3f} m, "
         f"max joint speed / limit {max(float(str(r['max_qvel_ratio'])) for r in results):.2f} "
         f"(IK reference {max(float(str(r['max_ik_qvel_ratio'])) for r in results):.2f}), "

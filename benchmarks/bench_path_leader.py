@@ -9,7 +9,7 @@ It reports
 - the planner leader leading from the end of start-up (t = 2 s) on every shipped scenario
   with a goal, two_doors included (both doors, then);
 - the planner leader leading from t = 2 s on the population's first test episodes (rooms:
-  open floor, corridor, two doors);
+  open floor, corridor, two doors); in both, the partner's force RMS while the robot leads;
 - OMPL's time per plan (RRT-Connect, Reeds-Shepp SE(2), the whole dyad's footprint) from
   random collision-free poses of the two-door rooms: median and p99, wall-clock and CPU.
 
@@ -144,7 +144,7 @@ def main(argv: list[str] | None = None) -> dict:
         report["shipped"][name] = r
         print(
             f" {name:14s} ok {r['success']!s:>5} collisions {r['collisions']}"
-            f" to_goal_s {r['to_goal_s']:.2f}"
+            f" to_goal_s {r['to_goal_s']:.2f} F_partner_N {r['partner_force_rms_N']:.2f}"
         )
     print(f"planner leading from t = 2 s, population test split (first {args.episodes})")
     report["population"] = {}
@@ -156,12 +156,18 @@ def main(argv: list[str] | None = None) -> dict:
         try:
             r = _run(scenario, 0)
         except NoPathFound as exc:
-            r = {"success": False, "collisions": 0, "to_goal_s": float("nan"), "no_path": str(exc)}
+            r = {
+                "success": False,
+                "collisions": 0,
+                "to_goal_s": float("nan"),
+                "partner_force_rms_N": float("nan"),
+                "no_path": str(exc),
+            }
         report["population"][sc.name] = r
         print(
             f" {sc.name:20s} walls {len(sc.walls)} ok {r['success']!s:>5} collisions"
             f" {r['collisions']} to_goal_s {r['to_goal_s']:.2f}"
-            + (" no path" if "no_path" in r else "")
+            f" F_partner_N {r['partner_force_rms_N']:.2f}" + (" no path" if "no_path" in r else "")
         )
     if args.plans <= 0:
         return report

@@ -6,11 +6,15 @@ same FSM with the same constant amplitudes, through :class:`JoystickLeader`'s ma
 planned path is made of Reeds-Shepp stretches that those commands draw exactly (a straight
 Walk, a Walk/Turn arc of radius walk_speed / turn_rate, forwards or backwards); the leader
 follows it closed loop on X by pure pursuit with the three curvatures the d-pad offers, and
-plans again when the partner drags the dyad off the path.
+plans again when the partner drags the dyad off the path. Its arcs are pressed with amplitudes
+``arc_speed_scale`` times Walk's (both walk_speed and turn_rate: the same radius, so the same
+path): on an arc the following partner's grasp, a table's length ahead of X, moves at
+sqrt(v^2 + (w L)^2), faster than on a straight Walk, and its drag grows with that speed.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 
@@ -48,6 +52,14 @@ def _legs(path: DyadPath) -> list[tuple[int, int]]:
             start = i
     legs.append((start, n - 1))
     return legs
+
+
+def arc_amplitudes(leader: LeaderParameters, scale: float) -> LeaderParameters:
+    """The amplitudes of the leader's arcs: walk_speed [m/s] and turn_rate [rad/s] both times
+    ``scale`` (so the radius walk_speed / turn_rate is unchanged); the rest as ``leader``."""
+    return dataclasses.replace(
+        leader, walk_speed=scale * leader.walk_speed, turn_rate=scale * leader.turn_rate
+    )
 
 
 def _settle_s(leader: PathLeader) -> float:
@@ -96,6 +108,10 @@ class PathLeader(JoystickLeader):
         self._radius = leader.walk_speed / leader.turn_rate
         self._planned_from: tuple[float, float, float] | None = None
         self._reached_s = math.inf
+        #: The d-pad's amplitudes for a straight Walk and for an arc (Walk/Turn): both walk_speed
+        #: and turn_rate scaled by arc_speed_scale, so the arc's radius is the planner's.
+        self._walk_amplitudes = leader
+        self._arc_amplitudes = arc_amplitudes(leader, params.arc_speed_scale)
 
     def _event(self, time_s: float, text: str, error: bool = False) -> None:
         self.events.append((time_s, text))
@@ -147,7 +163,9 @@ class PathLeader(JoystickLeader):
         sign = path.frontal[max(a, b - 1)] or 1.0
         # Past the leg's end along its direction of motion (less the filter's lag, at a cusp).
         ahead = sign * ((x - ex) * math.cos(eyaw) + (y - ey) * math.sin(eyaw))
-        lag = p.lead_s * self.params.walk_speed if self._leg + 1 < len(self._legs) else 0.0
+        lag = (
+            p.lead_s * self._walk_amplitudes.walk_speed if self._leg + 1 < len(self._legs) else 0.0
+        )
         near = math.hypot(ex - x, ey - y)
         # "Past the end" only means something near it (a curved leg may end facing back).
         passed = near < p.lookahead_m + lag and ahead > -lag
@@ -167,7 +185,7 @@ class PathLeader(JoystickLeader):
         frontal = int(path.frontal[i]) or int(path.frontal[max(a, i - 1)]) or 1
         spacing = self.motion_planner.params.sample_spacing_m
         # Feed-forward: the stretch the filter (11) will be in once V has risen, a little ahead.
-        j = min(b, i + max(1, round(p.lead_s * self.params.walk_speed / spacing)))
+        j = min(b, i + max(1, round(p.lead_s * self._walk_amplitudes.walk_speed / spacing)))
         planned = int(path.angular[j])
         # Feedback: the pure-pursuit arc through the look-ahead point, in the frame of Xd,
         # as a multiple of the d-pad arc's curvature 1/r.
@@ -237,6 +255,10 @@ class PathLeader(JoystickLeader):
         if pressed != self._pressed:
             self._pressed = pressed
         state = JoystickState(pressed) if pressed else RELEASED
+        # An arc is pressed with its own (slower, same-radius) amplitudes: JoystickLeader reads
+        # them when the buttons change, and an arc's buttons differ from a Walk's.
+        arc = Button.LEFT in pressed or Button.RIGHT in pressed
+        self.params = self._arc_amplitudes if arc else self._walk_amplitudes
         # The same machinery as a person's d-pad (IV): FSM, constant amplitudes, transits.
         super().decide(
             PlannerObservation(

@@ -35,7 +35,7 @@ class PathLeaderParameters(Parameters):
         ge=0.0,
         le=1.0,
     )
-    lookahead_m: float = param(0.45, "m", "pure-pursuit look-ahead along the path", gt=0.05, le=3.0)
+    lookahead_m: float = param(0.6, "m", "pure-pursuit look-ahead along the path", gt=0.05, le=3.0)
     lead_s: float = param(
         0.3,
         "s",
@@ -50,6 +50,14 @@ class PathLeaderParameters(Parameters):
         "curvature asked, as a fraction of the arc's, above which the leader presses a turn",
         gt=0.0,
         lt=1.0,
+    )
+    arc_speed_scale: float = param(
+        0.95,
+        "-",
+        "the arcs' amplitudes (Walk/Turn's walk_speed and turn_rate, so the same radius) as a "
+        "fraction of the straight Walk's: the following partner's grasp sweeps faster on an arc",
+        gt=0.0,
+        le=1.0,
     )
     goal_tolerance_m: float = param(
         0.08, "m", "distance to the path's end at which the leader stops", gt=0.0, le=1.0

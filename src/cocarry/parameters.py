@@ -17,6 +17,13 @@ from typing import Any, ClassVar, Self
 from cocarry.errors import InvalidParameter
 
 
+def _field_default(field: dataclasses.Field[Any]) -> Any:
+    """A dataclass field's declared default (None when it has none)."""
+    if field.default_factory is not dataclasses.MISSING:
+        return field.default_factory()
+    return None if field.default is dataclasses.MISSING else field.default
+
+
 def param(
     default: Any,
     unit: str,
@@ -135,14 +142,25 @@ class Parameters:
 
     @classmethod
     def from_dict(
-        cls, data: Mapping[str, Any], *, source: str | None = None, prefix: str = ""
+        cls,
+        data: Mapping[str, Any],
+        *,
+        source: str | None = None,
+        prefix: str = "",
+        base: Self | None = None,
     ) -> Self:
         """Build from a (TOML) mapping, rejecting unknown keys.
+
+        A key the mapping leaves out keeps its value in ``base`` (the class's defaults when
+        None). A nested table starts from its field's declared default, not from its class's:
+        ``[regulator] gain_x = 2.5`` on the humanoid keeps the humanoid's other regulator
+        values.
 
         Args:
             data: Mapping of field names to values; nested tables for nested parameter sets.
             source: Name of the file the mapping was read from, for error messages.
             prefix: Dotted path of this table inside the file, for error messages.
+            base: The parameters the mapping's keys replace.
         """
         if not isinstance(data, Mapping):
             raise InvalidParameter(prefix or cls.__name__, data, "a table", source)
@@ -155,11 +173,17 @@ class Parameters:
                 raise InvalidParameter(dotted, value, "keys: " + ", ".join(sorted(fields)), source)
             tp, _ = _resolve_type(hints[key])
             if isinstance(tp, type) and issubclass(tp, Parameters):
-                kwargs[key] = tp.from_dict(value, source=source, prefix=dotted)
+                nested = getattr(base, key) if base is not None else _field_default(fields[key])
+                kwargs[key] = tp.from_dict(
+                    value,
+                    source=source,
+                    prefix=dotted,
+                    base=nested if isinstance(nested, tp) else None,
+                )
             else:
                 kwargs[key] = _validate(dotted, value, hints[key], fields[key].metadata, source)
         try:
-            return cls(**kwargs)
+            return cls(**kwargs) if base is None else dataclasses.replace(base, **kwargs)  # type: ignore[type-var]
         except InvalidParameter as exc:
             if exc.source is None and source is not None:
                 dotted = f"{prefix}.{exc.key}" if prefix and "." not in exc.key else exc.key

@@ -291,14 +291,9 @@ def test_render_a_few_frames(tmp_path) -> None:
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
 # Known failures of the supervised humanoid (issue 11; docs/mujoco.md): strict, so that a fix
 # shows. The audit over seeds 0-7 (benchmarks/audit_mujoco.py) has the rest. In the carry
-# keyframe (the default until issue 11's sixth pass) stop_and_go at its own seed fell at
-# 26.3 s; in the lowered posture it passes and this one misses its goal.
-KNOWN_FAILURES = {
-    ("side_step", 0): "the paper's follower reads a Walk in the second side step (11.8 s): "
-    "the table yawed 0.19 rad, X's frontal velocity in its own frame reaches 0.10 m/s "
-    "(threshold 0.08; the keyframe's 0.064, the dyad's 0.049); the table ends yawed 0.34 "
-    "rad, outside its goal (no fall, no drop)",
-}
+# keyframe stop_and_go at its own seed fell at 26.3 s; in the lowered posture side_step at
+# its own seed missed its goal until the legs rested only after 0.4 s of nothing to follow.
+KNOWN_FAILURES: dict[tuple[str, int], str] = {}
 
 
 @pytest.mark.parametrize(

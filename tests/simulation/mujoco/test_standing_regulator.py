@@ -19,7 +19,8 @@ REG = talos_regulator_parameters()
 
 def test_the_wider_rest_is_opt_in_and_the_generic_default_is_unchanged() -> None:
     generic = BodyFollowsHandsParameters()
-    assert MujocoSimulatorParameters().regulator == generic
+    # the humanoid's default: the generic regulator, resting after 0.4 s of nothing to follow
+    assert MujocoSimulatorParameters().regulator == BodyFollowsHandsParameters(rest_after_s=0.4)
     assert MujocoSimulatorParameters.from_dict({"regulator": {"rest_after_s": 0.4}}).regulator == (
         BodyFollowsHandsParameters(rest_after_s=0.4)
     )

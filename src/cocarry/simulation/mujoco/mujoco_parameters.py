@@ -535,11 +535,13 @@ class MujocoSimulatorParameters(Parameters):
         talos_walking_parameters(), "-", "Walking pattern generator (CoM height set at run time)"
     )
     regulator: BodyFollowsHandsParameters = param(
-        BodyFollowsHandsParameters(),
+        BodyFollowsHandsParameters(rest_after_s=0.4),
         "-",
-        "Body-follows-hands regulator (hands offset set at run time from the posture); "
-        "``talos_regulator_parameters()`` is a wider rest (measured: more standing at rest, "
-        "but falls when the partner pushes from rest, docs/mujoco.md)",
+        "Body-follows-hands regulator (hands offset set at run time from the posture); the "
+        "legs rest only after 0.4 s of nothing to follow (half a step: a pause between two "
+        "walks does not stop them, and the restart's catch-up stride no longer parts the "
+        "hands from X, docs/mujoco.md); ``talos_regulator_parameters()`` is a wider rest "
+        "(measured: more standing at rest, but falls when the partner pushes from rest)",
     )
     balance: BalanceParameters = param(BalanceParameters(), "-", "CoM target corrections")
     supervised: bool = param(

@@ -101,9 +101,14 @@ def audit_run(
     cpu_loop = time.process_time()
     extra = 0
     ticks_after = round(final_stop_s / sim.period_s)
-    while not sim.done or (sim.failure is None and extra < ticks_after):
+    after_failure: str | None = None
+    safety = sim.controller.safety
+    while not sim.done or (sim.failure is None and after_failure is None and extra < ticks_after):
         if sim.done:
             extra += 1
+            # after the run's end the simulator no longer records a safe stop: the audit does
+            if safety is not None and safety.stop_requested:
+                after_failure = "safe stop after the run's end: the legs failed"
         sim.step()
         worst = np.maximum(worst, np.abs(host.data.qvel[dofs]) / vlim)
         q = host.ik.configuration.q
@@ -121,7 +126,7 @@ def audit_run(
     out: dict[str, object] = {
         "scenario": name,
         "seed": seed,
-        "failure": sim.failure,
+        "failure": sim.failure or after_failure,
         "t_end": round(float(frame["t"].iloc[-1]), 3),
         "goal": sim.goal_time_s is not None,
         "collisions": sim.collisions,
@@ -160,7 +165,7 @@ def audit_run(
     for column in ("Fh_roll", "Fh_pitch"):
         if column in frame:
             out[f"max_abs_{column}"] = round(float(frame[column].abs().max()), 2)
-    if sim.failure is not None:
+    if out["failure"] is not None:
         # the last second before the failure: the hands' frontal speed and force
         late = frame[frame["t"] > frame["t"].iloc[-1] - 1.0]
         yaw = late["X_yaw"].to_numpy() if "X_yaw" in late else np.zeros(len(late))
@@ -219,7 +224,7 @@ def main(argv: list[str] | None = None) -> list[dict[str, object]]:
         f"runs with a collision {len(hits)}, "
         f"not standing at the end (no failure) {len(moving)}, "
         f"standing within two steps of the final rest {len(stand)} of {len(judged)} judged "
-        f"({len(results) - len(falls) - len(judged)} final rests too short to judge), "
+        f"({len(results) - len(falls) - len(judged)} without a final rest of three steps), "
         f"max gap {max(float(str(r['max_gap_m'])) for r in results):.3f} m, "
         f"max joint speed / limit {max(float(str(r['max_qvel_ratio'])) for r in results):.2f} "
         f"(IK reference {max(float(str(r['max_ik_qvel_ratio'])) for r in results):.2f}), "

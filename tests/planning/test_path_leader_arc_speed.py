@@ -6,6 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from cocarry.errors import InvalidParameter
 from cocarry.motion_planning import MotionPlannerParameters
 from cocarry.motion_planning.dyad_path import DyadPath
 from cocarry.planning import (
@@ -94,7 +95,7 @@ def test_arc_amplitudes_keep_the_radius_and_the_rest():
 
 
 def test_the_scale_is_validated():
-    with pytest.raises(Exception, match="arc_speed_scale"):
+    with pytest.raises(InvalidParameter, match="arc_speed_scale"):
         PathLeaderParameters(arc_speed_scale=0.0)
-    with pytest.raises(Exception, match="arc_speed_scale"):
+    with pytest.raises(InvalidParameter, match="arc_speed_scale"):
         PathLeaderParameters(arc_speed_scale=1.2)

@@ -2,11 +2,12 @@
 
 "When the hands rest, the robot stops stepping within two steps and stands in double
 support." Judged on the log: the final rest is the last stretch, to the end of the run,
-where X is still (its speed below ``REST_SPEED_M_S`` and its yaw rate below
-``REST_YAW_RATE``). The robot stands at rest when at most two steps (single-support phases)
-start after the rest began and it then stands in double support to the end, for at least
-one step duration (not a double-support phase between two steps). A final rest shorter than
-``REST_JUDGED_STEPS`` step durations cannot show it: not judged.
+where X is still (its speed, averaged over ``REST_WINDOW_S``, below ``REST_SPEED_M_S`` and
+its yaw rate below ``REST_YAW_RATE_RAD_S``). The robot stands at rest when at most two steps
+(single-support phases, the one under way when the rest begins included) take place in it
+and the robot then stands in double support to the end, for at least one step duration (not
+a double-support phase between two steps). A final rest shorter than ``REST_JUDGED_STEPS``
+step durations (two steps and a step standing) cannot show it: not judged.
 """
 
 from __future__ import annotations
@@ -14,11 +15,23 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-#: X is at rest below this speed [m/s] and this yaw rate [rad/s].
+#: X is at rest below this speed [m/s] and this yaw rate [rad/s], averaged over the window [s]
+#: (one noisy tick does not end a rest).
 REST_SPEED_M_S = 0.02
-REST_YAW_RATE = 0.05
+REST_YAW_RATE_RAD_S = 0.05
+REST_WINDOW_S = 0.1
 #: A final rest shorter than this many step durations is not judged.
-REST_JUDGED_STEPS = 2.0
+REST_JUDGED_STEPS = 3.0
+#: The log's support phases of a step (``double`` between steps, ``none`` without legs).
+_SINGLE = ("left", "right")
+
+
+def _window_mean(values: np.ndarray, ticks: int) -> np.ndarray:
+    """The mean of each tick's last ``ticks`` values (fewer at the start)."""
+    cumulative = np.cumsum(np.concatenate(([0.0], values)))
+    counts = np.minimum(np.arange(1, len(values) + 1), ticks)
+    ends = np.arange(1, len(values) + 1)
+    return (cumulative[ends] - cumulative[ends - counts]) / counts
 
 
 def final_rest(frame: pd.DataFrame, step_duration_s: float) -> dict[str, object]:
@@ -29,29 +42,32 @@ def final_rest(frame: pd.DataFrame, step_duration_s: float) -> dict[str, object]
         step_duration_s: The walking generator's step duration [s].
 
     Returns:
-        ``rest_onset_s`` (NaN if X does not rest at the end), ``rest_length_s``,
-        ``steps_after_rest`` (single-support phases starting after the onset),
-        ``standing_s`` (the final double support's length), ``rest_judged`` and
-        ``stands_at_rest`` (None when not judged).
+        ``rest_onset_s`` (None if X does not rest at the end), ``rest_length_s`` [s],
+        ``steps_after_rest`` (single-support phases in the rest, the one under way at its
+        onset included), ``standing_s`` [s] (the final double support's length),
+        ``rest_judged`` and ``stands_at_rest`` (None when not judged).
     """
     t = frame["t"].to_numpy()
-    speed = np.hypot(frame["dX_x"].to_numpy(), frame["dX_y"].to_numpy())
-    still = (speed < REST_SPEED_M_S) & (np.abs(frame["dX_yaw"].to_numpy()) < REST_YAW_RATE)
+    period = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
+    ticks = max(1, round(REST_WINDOW_S / period))
+    speed = _window_mean(np.hypot(frame["dX_x"].to_numpy(), frame["dX_y"].to_numpy()), ticks)
+    yaw_rate = _window_mean(np.abs(frame["dX_yaw"].to_numpy()), ticks)
+    still = (speed < REST_SPEED_M_S) & (yaw_rate < REST_YAW_RATE_RAD_S)
     moving = np.flatnonzero(~still)
     start = 0 if len(moving) == 0 else int(moving[-1]) + 1
     if start >= len(t):
         return {
-            "rest_onset_s": float("nan"),
+            "rest_onset_s": None,
             "rest_length_s": 0.0,
             "steps_after_rest": 0,
             "standing_s": 0.0,
             "rest_judged": False,
             "stands_at_rest": None,
         }
-    single = (frame["support_phase"].to_numpy() != "double")[start:]
+    single = np.isin(frame["support_phase"].to_numpy()[start:], _SINGLE)
     starts = int(np.count_nonzero(single[1:] & ~single[:-1])) + int(bool(single[0]))
     length = float(t[-1] - t[start])
-    judged = length >= REST_JUDGED_STEPS * step_duration_s
+    judged = length >= REST_JUDGED_STEPS * step_duration_s - 1e-9
     last_single = np.flatnonzero(single)
     tail_start = t[start] if len(last_single) == 0 else t[start + int(last_single[-1])]
     ends_double = float(t[-1] - tail_start) >= step_duration_s

@@ -291,8 +291,9 @@ def test_render_a_few_frames(tmp_path) -> None:
 SCENARIOS = ("straight_walk", "two_doors", "side_step", "stop_and_go", "turn_in_place", "walk_turn")
 # Known failures of the supervised humanoid (issue 11; docs/mujoco.md): strict, so that a fix
 # shows. The audit over seeds 0-7 (benchmarks/audit_mujoco.py) has the rest. In the carry
-# keyframe stop_and_go at its own seed fell at 26.3 s; in the lowered posture side_step at
-# its own seed missed its goal until the legs rested only after 0.4 s of nothing to follow.
+# keyframe stop_and_go at its own seed fell (26.3 s, later 23.5 s); in the lowered posture
+# side_step at its own seed missed its goal until the legs rested only after 0.4 s of nothing
+# to follow.
 KNOWN_FAILURES: dict[tuple[str, int], str] = {}
 
 

@@ -17,12 +17,13 @@ from cocarry.walking import (
 REG = talos_regulator_parameters()
 
 
-def test_the_wider_rest_is_opt_in_and_the_generic_default_is_unchanged() -> None:
+def test_the_wider_rest_is_opt_in_and_the_humanoid_rests_after_a_delay() -> None:
     generic = BodyFollowsHandsParameters()
     # the humanoid's default: the generic regulator, resting after 0.4 s of nothing to follow
     assert MujocoSimulatorParameters().regulator == BodyFollowsHandsParameters(rest_after_s=0.4)
-    assert MujocoSimulatorParameters.from_dict({"regulator": {"rest_after_s": 0.4}}).regulator == (
-        BodyFollowsHandsParameters(rest_after_s=0.4)
+    # a file may set it back to the generic rest at once
+    assert MujocoSimulatorParameters.from_dict({"regulator": {"rest_after_s": 0.0}}).regulator == (
+        generic
     )
     assert generic.rest_after_s == 0.0
     assert generic.resume_feedforward_m_s == 0.0

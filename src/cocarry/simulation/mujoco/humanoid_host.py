@@ -114,10 +114,12 @@ class HumanoidHost:
     Args:
         parameters: Rates, table, partner, IK.
         rng: Source of the sensor noise (only used if ``wrench_noise_std_n > 0``).
-        keyframe: Scene keyframe to start from (``"carry"``: arms forward, table held).
+        keyframe: Scene keyframe to start from (``"carry"``: arms forward, table held); with
+            ``parameters.carry_posture.enabled`` (the default) the lowered carrying posture
+            solved from it is the start and the posture task's reference instead.
         hands_middle_start_world: ``(x, y, yaw)`` [m, m, rad] where X starts: the whole robot
-            is moved on the floor so that its hands' middle is there (the keyframe's X if
-            omitted).
+            is moved on the floor so that its hands' middle is there (the starting posture's
+            X if omitted).
         scene_edit: Optional further ``MjSpec`` edit of the scene (walls, visuals).
     """
 
@@ -201,7 +203,7 @@ class HumanoidHost:
     # --- set-up --------------------------------------------------------------------------
 
     def reset(self) -> None:
-        """Back to the keyframe, the table at the hands and grasped, its other end on its stand.
+        """Back to the starting posture, the table grasped at the hands, its far end on its stand.
 
         The partner's hands grip the table's partner end (they carry only their own weight
         until a partner model or :meth:`PartnerHands.set_target` commands them).

@@ -17,7 +17,6 @@ import dataclasses
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.backends import Simulator, register_backend
 from cocarry.simulation.mujoco.mujoco_parameters import (
-    CarryPostureParameters,
     MujocoSimulatorParameters,
 )
 from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator
@@ -35,7 +34,7 @@ def posture_parameters(lowered: bool) -> MujocoSimulatorParameters:
     defaults = MujocoSimulatorParameters()
     host = dataclasses.replace(
         defaults.host,
-        carry_posture=dataclasses.replace(CarryPostureParameters(), enabled=lowered),
+        carry_posture=dataclasses.replace(defaults.host.carry_posture, enabled=lowered),
     )
     return dataclasses.replace(defaults, host=host)
 

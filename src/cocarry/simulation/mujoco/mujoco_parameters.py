@@ -500,8 +500,9 @@ def talos_regulator_parameters() -> BodyFollowsHandsParameters:
     end of 36 of 46 runs, but stop_and_go seeds 2 and 4 fell (the partner starts walking
     backward while the legs rest: the hysteresis waits for a 7 cm error, the backward walk
     is at the generator's 0.3 m/s limit and the lag is never made up) and the fault test's
-    hands exceeded the speed limit (0.75 m/s); the default (the generator's regulator) with
-    the hold passes both (docs/mujoco.md).
+    hands exceeded the speed limit (0.75 m/s); the generator's regulator with the hold passes
+    both (docs/mujoco.md). The humanoid's default is that regulator resting after 0.4 s
+    (``MujocoSimulatorParameters.regulator``).
 
     The generator's defaults rest below 1 cm/s and resume above 2 cm/s or as soon as the
     hands' feed-forward leaves its dead-zone. On TALOS a stopped robot then never stood: an

@@ -81,13 +81,13 @@ def audit_run(
     """
 
     from cocarry.scenario import load_scenario
+    from cocarry.simulation.backends import make_simulator
     from cocarry.simulation.mujoco import MujocoSimulator
-    from cocarry.simulation.mujoco.mujoco_backend import posture_parameters
 
     limits = urdf_velocity_limits()
     cpu0 = time.process_time()
-    parameters = posture_parameters(backend != "mujoco-keyframe")
-    sim = MujocoSimulator(load_scenario(name), seed=seed, parameters=parameters)
+    sim = make_simulator(backend, load_scenario(name), seed)
+    assert isinstance(sim, MujocoSimulator)
     host = sim.host
     # the robot's joints (the scene's first actuators; the partner's hands come after)
     joints = host.robot.actuated_joints

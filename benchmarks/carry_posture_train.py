@@ -40,7 +40,6 @@ BANDS = (
 
 def _backends() -> None:
     from cocarry.simulation.backends import register_backend
-    from cocarry.simulation.mujoco.mujoco_backend import make_low_carry_simulator
     from cocarry.simulation.mujoco.mujoco_parameters import (
         CarryPostureParameters,
         MujocoSimulatorParameters,
@@ -61,7 +60,6 @@ def _backends() -> None:
             scenario, seed=seed, follower=follower, parameters=no_margin
         ),
     )
-    register_backend("m20", make_low_carry_simulator)
 
 
 def run(episodes: list[int], variants: list[str], out: Path, follower: str = "adaptive") -> None:
@@ -70,7 +68,7 @@ def run(episodes: list[int], variants: list[str], out: Path, follower: str = "ad
     from cocarry.evaluation.population_loader import load_population
 
     _backends()
-    backend = {"off": "mujoco-keyframe", "m0": "m0", "m20": "m20"}
+    backend = {"off": "mujoco-keyframe", "m0": "m0", "m20": "mujoco-low-carry"}
     rows = _rows(out) if out.exists() else []
     done = {(r["episode"], r["variant"]) for r in rows if r.get("follower", "adaptive") == follower}
     population = load_population()

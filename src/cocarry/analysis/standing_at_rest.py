@@ -26,14 +26,6 @@ REST_JUDGED_STEPS = 3.0
 _SINGLE = ("left", "right")
 
 
-def _window_mean(values: np.ndarray, ticks: int) -> np.ndarray:
-    """The mean of each tick's last ``ticks`` values (fewer at the start)."""
-    cumulative = np.cumsum(np.concatenate(([0.0], values)))
-    counts = np.minimum(np.arange(1, len(values) + 1), ticks)
-    ends = np.arange(1, len(values) + 1)
-    return (cumulative[ends] - cumulative[ends - counts]) / counts
-
-
 def final_rest(frame: pd.DataFrame, step_duration_s: float) -> dict[str, object]:
     """How the robot ends the run's final rest of X (the module's rule).
 
@@ -50,9 +42,10 @@ def final_rest(frame: pd.DataFrame, step_duration_s: float) -> dict[str, object]
     t = frame["t"].to_numpy()
     period = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
     ticks = max(1, round(REST_WINDOW_S / period))
-    speed = _window_mean(np.hypot(frame["dX_x"].to_numpy(), frame["dX_y"].to_numpy()), ticks)
-    yaw_rate = _window_mean(np.abs(frame["dX_yaw"].to_numpy()), ticks)
-    still = (speed < REST_SPEED_M_S) & (yaw_rate < REST_YAW_RATE_RAD_S)
+    # the mean of each tick's last ``ticks`` values (fewer at the start)
+    speed = pd.Series(np.hypot(frame["dX_x"], frame["dX_y"])).rolling(ticks, min_periods=1).mean()
+    yaw_rate = frame["dX_yaw"].abs().rolling(ticks, min_periods=1).mean()
+    still = ((speed < REST_SPEED_M_S) & (yaw_rate < REST_YAW_RATE_RAD_S)).to_numpy()
     moving = np.flatnonzero(~still)
     start = 0 if len(moving) == 0 else int(moving[-1]) + 1
     if start >= len(t):

@@ -13,6 +13,7 @@ docs/mujoco.md, "The lowered carrying posture"). Two named variants:
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 from cocarry.scenario.scenario import Scenario
 from cocarry.simulation.backends import Simulator, register_backend
@@ -39,32 +40,16 @@ def posture_parameters(lowered: bool) -> MujocoSimulatorParameters:
     return dataclasses.replace(defaults, host=host)
 
 
-def low_carry_parameters() -> MujocoSimulatorParameters:
-    """The backend's defaults with the lowered carrying posture enabled."""
-    return posture_parameters(True)
+def _posture_backend(lowered: bool) -> Callable[..., Simulator]:
+    """The factory of a backend that pins the carrying posture (whatever the defaults say)."""
+    parameters = posture_parameters(lowered)
 
+    def make(scenario: Scenario, seed: int | None = None, follower: str | None = None) -> Simulator:
+        return MujocoSimulator(scenario, seed=seed, follower=follower, parameters=parameters)
 
-def keyframe_parameters() -> MujocoSimulatorParameters:
-    """The backend's defaults carrying in the scene's ``carry`` keyframe (posture off)."""
-    return posture_parameters(False)
-
-
-def make_low_carry_simulator(
-    scenario: Scenario, seed: int | None = None, follower: str | None = None
-) -> Simulator:
-    """The backend factory of ``mujoco-low-carry``: TALOS in the lowered carrying posture."""
-    return MujocoSimulator(
-        scenario, seed=seed, follower=follower, parameters=low_carry_parameters()
-    )
-
-
-def make_keyframe_simulator(
-    scenario: Scenario, seed: int | None = None, follower: str | None = None
-) -> Simulator:
-    """The backend factory of ``mujoco-keyframe``: TALOS carrying in the ``carry`` keyframe."""
-    return MujocoSimulator(scenario, seed=seed, follower=follower, parameters=keyframe_parameters())
+    return make
 
 
 register_backend("mujoco", make_mujoco_simulator)
-register_backend("mujoco-low-carry", make_low_carry_simulator)
-register_backend("mujoco-keyframe", make_keyframe_simulator)
+register_backend("mujoco-low-carry", _posture_backend(lowered=True))
+register_backend("mujoco-keyframe", _posture_backend(lowered=False))

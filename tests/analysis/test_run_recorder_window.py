@@ -44,6 +44,9 @@ def test_rows_already_dropped_are_a_clear_error() -> None:
         rec.row(0)
     with pytest.raises(IndexError, match="keeps the last 40 rows"):
         rec.frame(10, 20)
+    # from the first row, explicitly: an error, not the held rows passed off as the whole run
+    with pytest.raises(IndexError, match="keeps the last 40 rows"):
+        rec.frame(0)
     with pytest.raises(InvalidParameter, match="window_rows"):
         RunRecorder(window_rows=0)
 

@@ -165,16 +165,16 @@ class RunRecorder:
             texts.append(next(word for word, c in vocab.items() if c == code))
         return numbers, tuple(texts)
 
-    def frame(self, start: int = 0, stop: int | None = None) -> pd.DataFrame:
-        """Rows ``start`` to ``stop`` (default: all) as a frame in the log schema (a copy).
+    def frame(self, start: int | None = None, stop: int | None = None) -> pd.DataFrame:
+        """Rows ``start`` to ``stop`` (default: all held) as a frame in the log schema (a copy).
 
-        ``start`` and ``stop`` count from the run's first row; with ``window_rows``, rows
-        already dropped are an ``IndexError`` (the default ``start`` is then the oldest held).
+        ``start`` and ``stop`` count from the run's first row; with ``window_rows``, asking
+        for a row already dropped is an ``IndexError`` (never a silently shorter frame), and
+        the default ``start`` is the oldest row held.
         """
-        begin: int | None = start
-        end = stop
+        begin, end = start, stop
         if self.first_row:
-            begin = self._held(start or self.first_row, "row")
+            begin = self._held(self.first_row if start is None else start, "row")
             end = None if stop is None else self._held(stop, "row")
         # Copies: the buffers keep growing if the run goes on.
         values = self._numbers()[begin:end].copy()

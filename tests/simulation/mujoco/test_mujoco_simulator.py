@@ -45,6 +45,9 @@ def test_the_backends_carry_the_table_at_their_postures_height() -> None:
     assert isinstance(default, MujocoSimulator) and isinstance(low, MujocoSimulator)
     assert isinstance(keyframe, MujocoSimulator)
     assert keyframe.host.carry_qpos is None
+    # the keyframe backend is the humanoid as it was before: its legs also rest at once
+    assert keyframe.parameters.regulator.rest_after_s == 0.0
+    assert default.parameters.regulator.rest_after_s == low.parameters.regulator.rest_after_s > 0
     assert default.host.carry_qpos is not None and low.host.carry_qpos is not None
     height = low.parameters.host.carry_posture.hands_height_m
     assert default.carry_scenario.table.height_m == pytest.approx(height, abs=3e-3)

@@ -6,8 +6,9 @@ docs/mujoco.md, "The lowered carrying posture"). Two named variants:
 
 - ``"mujoco-low-carry"``: the lowered posture, named (the same as ``"mujoco"`` today; kept so
   that commands and result folders written while it was opt-in keep running the same robot);
-- ``"mujoco-keyframe"``: the scene's ``carry`` keyframe, the default until then (forearms
-  near horizontal, X 0.88 m high): the earlier humanoid figures are reproduced with it.
+- ``"mujoco-keyframe"``: the humanoid's defaults until then: the scene's ``carry`` keyframe
+  (forearms near horizontal, X 0.88 m high) and legs that rest at once (the generic
+  regulator, ``rest_after_s`` = 0): the earlier humanoid figures are reproduced with it.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from cocarry.simulation.mujoco.mujoco_parameters import (
     MujocoSimulatorParameters,
 )
 from cocarry.simulation.mujoco.mujoco_simulator import MujocoSimulator
+from cocarry.walking.body_regulator_parameters import BodyFollowsHandsParameters
 
 
 def make_mujoco_simulator(
@@ -40,9 +42,13 @@ def posture_parameters(lowered: bool) -> MujocoSimulatorParameters:
     return dataclasses.replace(defaults, host=host)
 
 
-def _posture_backend(lowered: bool) -> Callable[..., Simulator]:
-    """The factory of a backend that pins the carrying posture (whatever the defaults say)."""
-    parameters = posture_parameters(lowered)
+def keyframe_parameters() -> MujocoSimulatorParameters:
+    """The humanoid's defaults before issue 11's sixth pass: keyframe, legs resting at once."""
+    return dataclasses.replace(posture_parameters(False), regulator=BodyFollowsHandsParameters())
+
+
+def _pinned_backend(parameters: MujocoSimulatorParameters) -> Callable[..., Simulator]:
+    """The factory of a backend that runs ``parameters`` whatever the defaults become."""
 
     def make(scenario: Scenario, seed: int | None = None, follower: str | None = None) -> Simulator:
         return MujocoSimulator(scenario, seed=seed, follower=follower, parameters=parameters)
@@ -51,5 +57,5 @@ def _posture_backend(lowered: bool) -> Callable[..., Simulator]:
 
 
 register_backend("mujoco", make_mujoco_simulator)
-register_backend("mujoco-low-carry", _posture_backend(lowered=True))
-register_backend("mujoco-keyframe", _posture_backend(lowered=False))
+register_backend("mujoco-low-carry", _pinned_backend(posture_parameters(True)))
+register_backend("mujoco-keyframe", _pinned_backend(keyframe_parameters()))
